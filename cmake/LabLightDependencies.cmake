@@ -1,0 +1,30 @@
+# Every dependency is a Debian bookworm package (packages.txt).
+
+# Debian's VTK config makes VTK::mpi link MPI::MPI_C, which only FindMPI defines, so
+# find_package(VTK) fails at generate time without it. LabLight uses no MPI: an empty
+# imported target satisfies the reference without pulling an MPI dev package in.
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
+
+set(LABLIGHT_VTK_COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonTransforms
+  FiltersCore FiltersSources FiltersGeneral
+  IOImage IOImport IOGeometry
+  ImagingCore
+  InteractionStyle
+  RenderingCore RenderingOpenGL2 RenderingUI RenderingFreeType RenderingAnnotation)
+find_package(VTK 9.1 REQUIRED COMPONENTS ${LABLIGHT_VTK_COMPONENTS})
+
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(X11 REQUIRED)
+# OSMesa is never linked (its gl* would shadow glvnd's for the X and EGL backends);
+# only its header is needed, and the library is preloaded at run time.
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+
+find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)

@@ -1,0 +1,114 @@
+#include "LabRender.h"
+
+#include <vtkOBJImporter.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace lablight
+{
+std::string importModel(const std::string& path, vtkRenderer* renderer)
+{
+  std::error_code error;
+  if (!fs::is_regular_file(path, error))
+  {
+    return path + ": " + (fs::exists(path, error) ? "not a regular file" : "no such file");
+  }
+  if (!std::ifstream(path))
+  {
+    return path + ": cannot be read";
+  }
+  const fs::path model(path);
+  vtkNew<vtkOBJImporter> importer;
+  importer->SetFileName(path.c_str());
+  const fs::path mtl = fs::path(model).replace_extension(".mtl");
+  if (fs::exists(mtl, error))
+  {
+    importer->SetFileNameMTL(mtl.c_str());
+  }
+  importer->SetTexturePath(model.parent_path().empty() ? "." : model.parent_path().c_str());
+  importer->SetRenderWindow(renderer->GetRenderWindow());
+  const int before = renderer->GetActors()->GetNumberOfItems();
+  importer->Update();
+  if (renderer->GetActors()->GetNumberOfItems() == before)
+  {
+    return path + ": nothing could be imported";
+  }
+  return {};
+}
+
+PngOutput::PngOutput(std::string path)
+  : Path(std::move(path))
+{
+}
+
+PngOutput::~PngOutput()
+{
+  if (!this->Temporary.empty())
+  {
+    std::remove(this->Temporary.c_str());
+  }
+}
+
+std::string PngOutput::reserve()
+{
+  const fs::path target(this->Path);
+  if (target.filename().empty())
+  {
+    return this->Path + ": not a file name";
+  }
+  std::error_code error;
+  if (fs::is_directory(target, error))
+  {
+    return this->Path + ": is a directory";
+  }
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::string name = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
+  const int fd = mkstemp(name.data());
+  if (fd < 0)
+  {
+    return this->Path + ": cannot be written (" + std::strerror(errno) + ")";
+  }
+  const mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd, 0666 & ~mask); // mkstemp makes 0600; the PNG gets a file's usual mode
+  close(fd);
+  this->Temporary = name;
+  return {};
+}
+
+std::string PngOutput::write(vtkRenderWindow* window)
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> pixels;
+  pixels->SetInput(window);
+  pixels->SetInputBufferTypeToRGB();
+  pixels->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(pixels->GetOutputPort());
+  writer->SetFileName(this->Temporary.c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    return this->Path + ": writing the PNG failed";
+  }
+  if (std::rename(this->Temporary.c_str(), this->Path.c_str()) != 0)
+  {
+    return this->Path + ": cannot be written (" + std::strerror(errno) + ")";
+  }
+  this->Temporary.clear();
+  return {};
+}
+}
