@@ -1,1 +1,39 @@
-# tests
+find_program(XVFB_RUN xvfb-run REQUIRED)
+# xvfb-run -a races when two start at once, so every test under it takes this lock.
+set(LABLIGHT_XVFB ${XVFB_RUN} -a -s "-screen 0 1920x1080x24")
+
+add_library(LabTestSupport STATIC LabTestSupport.cxx LabProcess.cxx)
+target_link_libraries(LabTestSupport PUBLIC LabLight GTest::gtest GTest::gtest_main)
+target_compile_definitions(LabTestSupport PUBLIC
+  LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LABLIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# A gtest program linked with the test support.
+function(lablight_add_test_program target)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE LabTestSupport)
+  vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
+endfunction()
+
+# Registers a rendering test once per backend: egl and osmesa with DISPLAY unset (OSMesa
+# preloaded, as lablight's own restart does), x under Xvfb.
+function(lablight_add_backend_test target)
+  add_test(NAME ${target}.egl COMMAND ${target})
+  set_tests_properties(${target}.egl PROPERTIES
+    ENVIRONMENT "LABLIGHT_TEST_BACKEND=egl" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  add_test(NAME ${target}.osmesa COMMAND ${target})
+  set_tests_properties(${target}.osmesa PROPERTIES
+    ENVIRONMENT "LABLIGHT_TEST_BACKEND=osmesa;LD_PRELOAD=libOSMesa.so.8"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  add_test(NAME ${target}.x COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:${target}>)
+  set_tests_properties(${target}.x PROPERTIES
+    ENVIRONMENT "LABLIGHT_TEST_BACKEND=x" RESOURCE_LOCK xvfb)
+endfunction()
+
+lablight_add_test_program(test_render_window test_render_window.cxx)
+lablight_add_backend_test(test_render_window)
+
+# The lablight program on every backend, run under Xvfb so that x is there too.
+lablight_add_test_program(test_backends test_backends.cxx)
+add_dependencies(test_backends lablight)
+add_test(NAME test_backends COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:test_backends>)
+set_tests_properties(test_backends PROPERTIES RESOURCE_LOCK xvfb)

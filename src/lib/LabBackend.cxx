@@ -40,19 +40,23 @@ const char* backendName(Backend backend)
   return "auto";
 }
 
+namespace
+{
+// One connection, opened once and shared by every X window of the process: closing a
+// probe connection can make a lone Xvfb reset just as VTK opens its own.
+Display* sharedDisplay()
+{
+  static Display* const display = [] {
+    const char* name = std::getenv("DISPLAY");
+    return name && *name ? XOpenDisplay(name) : nullptr;
+  }();
+  return display;
+}
+}
+
 bool displayReachable()
 {
-  const char* name = std::getenv("DISPLAY");
-  if (!name || !*name)
-  {
-    return false;
-  }
-  Display* display = XOpenDisplay(name);
-  if (display)
-  {
-    XCloseDisplay(display);
-  }
-  return display != nullptr;
+  return sharedDisplay() != nullptr;
 }
 
 namespace
@@ -82,6 +86,7 @@ RenderWindowStart startX(bool onScreen)
     return start;
   }
   start.window = vtkSmartPointer<vtkRenderWindow>::New();
+  start.window->SetDisplayId(sharedDisplay());
   start.window->SetOffScreenRendering(!onScreen);
   return start;
 }

@@ -7,6 +7,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <dlfcn.h>
+
 #include <cstring>
 
 vtkStandardNewMacro(vtkLabEGLRenderWindow);
@@ -130,6 +132,24 @@ void vtkLabEGLRenderWindow::DestroyContext()
 
 bool vtkLabEGLRenderWindow::MakeContextCurrent()
 {
+  if (this->ContextIsCurrent())
+  {
+    return true;
+  }
+  // glvnd lets a thread hold one API's current context: a GLX one must let go first.
+  using CurrentContext = void* (*)();
+  using CurrentDisplay = void* (*)();
+  using MakeCurrent = int (*)(void*, unsigned long, void*);
+  static const auto glxContext =
+    reinterpret_cast<CurrentContext>(dlsym(RTLD_DEFAULT, "glXGetCurrentContext"));
+  static const auto glxDisplay =
+    reinterpret_cast<CurrentDisplay>(dlsym(RTLD_DEFAULT, "glXGetCurrentDisplay"));
+  static const auto glxMakeCurrent =
+    reinterpret_cast<MakeCurrent>(dlsym(RTLD_DEFAULT, "glXMakeCurrent"));
+  if (glxContext && glxDisplay && glxMakeCurrent && glxContext())
+  {
+    glxMakeCurrent(glxDisplay(), 0, nullptr);
+  }
   return eglBindAPI(EGL_OPENGL_API) &&
     eglMakeCurrent(this->Display, this->Surface, this->Surface, this->Context);
 }
