@@ -1,14 +1,44 @@
 #!/usr/bin/env python3
-"""Writes the models LabLight makes itself into data/models (run from anywhere)."""
+"""Writes the models and textures LabLight makes itself into data/models.
+
+Run from anywhere: python3 data/make_models.py. Output is deterministic, and committed.
+"""
 import math
 import pathlib
+import random
+import struct
+import zlib
 
 MODELS = pathlib.Path(__file__).resolve().parent / "models"
 
 
-def sphere(name, radius=1.0, slices=48, stacks=24, kd=(1.0, 0.55, 0.2)):
-    """A UV sphere with positions, normals and texture coordinates, and its MTL."""
-    lines = [f"# {name}: UV sphere, radius {radius}, made by make_models.py",
+def write_png(path, width, height, pixel):
+    """An 8-bit RGB PNG; pixel(x, y) gives (r, g, b) in 0..1, row 0 at the top."""
+    rows = bytearray()
+    for y in range(height):
+        rows.append(0)
+        for x in range(width):
+            rows.extend(max(0, min(255, round(c * 255))) for c in pixel(x, y))
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
+                     + chunk(b"IDAT", zlib.compress(bytes(rows), 9)) + chunk(b"IEND", b""))
+
+
+def write_mtl(name, materials):
+    lines = [f"# {name}.mtl, made by make_models.py"]
+    for material, keys in materials.items():
+        lines.append(f"newmtl {material}")
+        lines += [f"{key} {value}" for key, value in keys.items()]
+    (MODELS / f"{name}.mtl").write_text("\n".join(lines) + "\n")
+
+
+def sphere(name, radius=1.0, slices=48, stacks=24, kd="1 0.55 0.2"):
+    """A UV sphere with positions, normals and texture coordinates: a flat base colour."""
+    lines = [f"# {name}.obj: UV sphere, radius {radius}, made by make_models.py",
              f"mtllib {name}.mtl", f"o {name}"]
     for j in range(stacks + 1):
         theta = math.pi * j / stacks
@@ -23,13 +53,87 @@ def sphere(name, radius=1.0, slices=48, stacks=24, kd=(1.0, 0.55, 0.2)):
     for j in range(stacks):
         for i in range(slices):
             a, b = j * row + i + 1, (j + 1) * row + i + 1
-            quad = (a, b, b + 1, a + 1)
-            lines.append("f " + " ".join(f"{k}/{k}/{k}" for k in quad))
+            lines.append("f " + " ".join(f"{k}/{k}/{k}" for k in (a, b, b + 1, a + 1)))
     (MODELS / f"{name}.obj").write_text("\n".join(lines) + "\n")
-    (MODELS / f"{name}.mtl").write_text(
-        f"newmtl {name}\nKd {kd[0]} {kd[1]} {kd[2]}\nKs 1 1 1\nNs 32\nd 1\n")
+    write_mtl(name, {name: {"Kd": kd, "Ks": "1 1 1", "Ns": 32, "d": 1}})
+
+
+RIM = 0.14  # the crate's metal rim, as a fraction of a face's side
+
+
+def crate_texel(u, v, rng_row):
+    """(diffuse, specular) of the crate face at (u, v) in 0..1."""
+    if min(u, v, 1 - u, 1 - v) < RIM:
+        edge = min(u, v, 1 - u, 1 - v) / RIM
+        shade = 0.42 + 0.22 * edge  # brushed metal, darker at the very edge
+        return (shade, shade, shade * 1.05), (1.0, 1.0, 1.0)
+    plank = int((v - RIM) / ((1 - 2 * RIM) / 4))  # four horizontal planks
+    grain = 0.5 + 0.5 * math.sin(u * 60 + rng_row[plank] * 6 + 3 * math.sin(v * 25))
+    light = 0.78 + 0.1 * rng_row[plank] + 0.08 * grain
+    seam = abs(((v - RIM) / ((1 - 2 * RIM) / 4)) % 1 - 0.5) > 0.47
+    light *= 0.55 if seam else 1.0
+    return (0.62 * light, 0.42 * light, 0.22 * light), (0.06, 0.06, 0.06)
+
+
+def crate(name="crate", size=256):
+    """A unit crate standing on y = 0: wooden planks in a shiny metal rim."""
+    rng = random.Random(8)
+    rng_row = [rng.random() for _ in range(4)]
+    texels = {}
+
+    def texel(x, y):
+        key = (x, y)
+        if key not in texels:
+            texels[key] = crate_texel((x + 0.5) / size, (y + 0.5) / size, rng_row)
+        return texels[key]
+
+    write_png(MODELS / f"{name}_diffuse.png", size, size, lambda x, y: texel(x, y)[0])
+    write_png(MODELS / f"{name}_specular.png", size, size, lambda x, y: texel(x, y)[1])
+    faces = [  # (normal, u axis, v axis), each face spans its square
+        ((0, 0, 1), (1, 0, 0), (0, 1, 0)), ((0, 0, -1), (-1, 0, 0), (0, 1, 0)),
+        ((1, 0, 0), (0, 0, -1), (0, 1, 0)), ((-1, 0, 0), (0, 0, 1), (0, 1, 0)),
+        ((0, 1, 0), (1, 0, 0), (0, 0, -1)), ((0, -1, 0), (1, 0, 0), (0, 0, 1))]
+    lines = [f"# {name}.obj: a unit crate standing on y = 0, made by make_models.py",
+             f"mtllib {name}.mtl", f"o {name}", "vt 0 0", "vt 1 0", "vt 1 1", "vt 0 1"]
+    for n, a, b in faces:
+        centre = [0.5 * c for c in n]
+        for su, sv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            p = [centre[k] + 0.5 * su * a[k] + 0.5 * sv * b[k] for k in range(3)]
+            lines.append("v %g %g %g" % (p[0], p[1] + 0.5, p[2]))
+        lines.append("vn %g %g %g" % n)
+    lines.append(f"usemtl {name}")
+    for f in range(6):
+        lines.append("f " + " ".join(f"{4 * f + k + 1}/{k + 1}/{f + 1}" for k in range(4)))
+    (MODELS / f"{name}.obj").write_text("\n".join(lines) + "\n")
+    write_mtl(name, {name: {"Kd": "1 1 1", "Ks": "1 1 1", "Ns": 64, "d": 1,
+                            "map_Kd": f"{name}_diffuse.png", "map_Ks": f"{name}_specular.png"}})
+
+
+def ground(name="ground", half=12.0, tiles=12, size=128):
+    """A square ground plane at y = 0 facing up, its stone tile map repeated `tiles` times."""
+    rng = random.Random(3)
+    tone = [[0.42 + 0.1 * rng.random() for _ in range(2)] for _ in range(2)]
+
+    def stone(x, y):
+        u, v = x / size, y / size
+        if min(u % 0.5, v % 0.5) < 0.02:
+            return (0.18, 0.18, 0.2)  # mortar between four stones per tile
+        t = tone[int(v * 2)][int(u * 2)]
+        return (t, t * 0.97, t * 0.92)
+
+    write_png(MODELS / f"{name}_diffuse.png", size, size, stone)
+    lines = [f"# {name}.obj: a {2 * half:g} x {2 * half:g} ground plane at y = 0, made by make_models.py",
+             f"mtllib {name}.mtl", f"o {name}",
+             f"v {-half} 0 {half}", f"v {half} 0 {half}", f"v {half} 0 {-half}", f"v {-half} 0 {-half}",
+             "vt 0 0", f"vt {tiles} 0", f"vt {tiles} {tiles}", f"vt 0 {tiles}", "vn 0 1 0",
+             f"usemtl {name}", "f 1/1/1 2/2/1 3/3/1 4/4/1"]
+    (MODELS / f"{name}.obj").write_text("\n".join(lines) + "\n")
+    write_mtl(name, {name: {"Kd": "1 1 1", "Ks": "0.15 0.15 0.15", "Ns": 16, "d": 1,
+                            "map_Kd": f"{name}_diffuse.png"}})
 
 
 if __name__ == "__main__":
     MODELS.mkdir(exist_ok=True)
     sphere("sphere")
+    crate()
+    ground()
