@@ -37,3 +37,7 @@ lablight_add_test_program(test_backends test_backends.cxx)
 add_dependencies(test_backends lablight)
 add_test(NAME test_backends COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:test_backends>)
 set_tests_properties(test_backends PROPERTIES RESOURCE_LOCK xvfb)
+
+lablight_add_test_program(test_scene test_scene.cxx)
+target_link_libraries(test_scene PRIVATE LabLightApp)
+add_test(NAME test_scene COMMAND test_scene)

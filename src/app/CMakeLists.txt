@@ -1,4 +1,9 @@
-add_executable(lablight main.cxx LabOptions.cxx LabRender.cxx)
-target_link_libraries(lablight PRIVATE LabLight CLI11::CLI11)
-target_compile_definitions(lablight PRIVATE LABLIGHT_VERSION="${PROJECT_VERSION}")
+# The application's parts, apart from main(), so that tests can reach them.
+add_library(LabLightApp STATIC LabOptions.cxx LabRender.cxx LabScene.cxx)
+target_include_directories(LabLightApp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(LabLightApp PUBLIC LabLight PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(LabLightApp PRIVATE LABLIGHT_VERSION="${PROJECT_VERSION}")
+
+add_executable(lablight main.cxx)
+target_link_libraries(lablight PRIVATE LabLightApp)
 vtk_module_autoinit(TARGETS lablight MODULES ${VTK_LIBRARIES})

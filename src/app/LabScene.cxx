@@ -1,0 +1,583 @@
+#include "LabScene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace lablight
+{
+namespace
+{
+// The bounds that scene files and --light options share.
+struct Bounds
+{
+  double low;
+  double high;
+};
+constexpr double huge = 1e9;
+constexpr Bounds anyCoordinate{ -huge, huge };
+constexpr Bounds strength{ 0, 1 };     // ambient and specular strengths
+constexpr Bounds colorComponent{ 0, 1000 }; // above 1 is a brighter light
+constexpr Bounds lightRange{ 1e-6, huge };
+constexpr Bounds coefficient{ 0, huge };
+constexpr Bounds unitColor{ 0, 1 };
+constexpr Bounds viewAngle{ 1e-3, 179 };
+constexpr Bounds positiveScale{ 1e-9, huge };
+
+std::string describe(double value)
+{
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+std::string outOfRange(double value, Bounds bounds)
+{
+  return describe(value) + " is out of range [" + describe(bounds.low) + ", " +
+    describe(bounds.high) + "]";
+}
+
+bool inside(double value, Bounds bounds)
+{
+  return std::isfinite(value) && value >= bounds.low && value <= bounds.high;
+}
+
+bool isZero(const Vec3& v)
+{
+  return v[0] == 0 && v[1] == 0 && v[2] == 0;
+}
+
+// Errors of lights and attenuation shared by the scene file and --light.
+std::string checkAttenuation(const Vec3& kckq)
+{
+  return kckq[0] > 0 ? std::string() : "Kc must be above 0 (the light would divide by zero)";
+}
+
+// One JSON value with its key path, for checks whose errors name file and path.
+class Checked
+{
+public:
+  Checked(const json& value, std::string path, const std::string& file)
+    : Value(value), Path(std::move(path)), File(file)
+  {
+  }
+
+  [[noreturn]] void fail(const std::string& what) const
+  {
+    throw SceneError(this->File + ": " + (this->Path.empty() ? "" : this->Path + ": ") + what);
+  }
+
+  const std::string& path() const { return this->Path; }
+
+  void onlyKeys(std::initializer_list<const char*> keys) const
+  {
+    if (!this->Value.is_object())
+    {
+      this->fail("expected an object, got " + std::string(this->Value.type_name()));
+    }
+    for (const auto& item : this->Value.items())
+    {
+      bool known = false;
+      for (const char* key : keys)
+      {
+        known = known || item.key() == key;
+      }
+      if (!known)
+      {
+        this->at(item.key().c_str()).fail("unknown key");
+      }
+    }
+  }
+
+  bool has(const char* key) const { return this->Value.contains(key); }
+  bool isNumber() const { return this->Value.is_number(); }
+
+  Checked at(const char* key) const
+  {
+    if (!this->Value.contains(key))
+    {
+      Checked(this->Value, this->child(key), this->File).fail("missing key");
+    }
+    return Checked(this->Value.at(key), this->child(key), this->File);
+  }
+
+  std::vector<Checked> array() const
+  {
+    if (!this->Value.is_array())
+    {
+      this->fail("expected an array, got " + std::string(this->Value.type_name()));
+    }
+    std::vector<Checked> items;
+    for (size_t i = 0; i < this->Value.size(); ++i)
+    {
+      items.emplace_back(this->Value[i], this->Path + "[" + std::to_string(i) + "]", this->File);
+    }
+    return items;
+  }
+
+  double number(Bounds bounds) const
+  {
+    if (!this->Value.is_number())
+    {
+      this->fail("expected a number, got " + std::string(this->Value.type_name()));
+    }
+    const double value = this->Value.get<double>();
+    if (!inside(value, bounds))
+    {
+      this->fail(outOfRange(value, bounds));
+    }
+    return value;
+  }
+
+  long long integer(long long low, long long high) const
+  {
+    const double value = this->number({ double(low), double(high) });
+    if (std::floor(value) != value)
+    {
+      this->fail("expected a whole number, got " + describe(value));
+    }
+    return static_cast<long long>(value);
+  }
+
+  bool boolean() const
+  {
+    if (!this->Value.is_boolean())
+    {
+      this->fail("expected true or false, got " + std::string(this->Value.type_name()));
+    }
+    return this->Value.get<bool>();
+  }
+
+  std::string string() const
+  {
+    if (!this->Value.is_string())
+    {
+      this->fail("expected a string, got " + std::string(this->Value.type_name()));
+    }
+    return this->Value.get<std::string>();
+  }
+
+  std::string oneOf(std::initializer_list<const char*> choices) const
+  {
+    const std::string value = this->string();
+    std::string list;
+    for (const char* choice : choices)
+    {
+      if (value == choice)
+      {
+        return value;
+      }
+      list += std::string(list.empty() ? "" : ", ") + choice;
+    }
+    this->fail("unknown value '" + value + "' (expected " + list + ")");
+  }
+
+  Vec3 vec3(Bounds bounds) const
+  {
+    const std::vector<Checked> items = this->array();
+    if (items.size() != 3)
+    {
+      this->fail("expected 3 numbers, got " + std::to_string(items.size()));
+    }
+    return { items[0].number(bounds), items[1].number(bounds), items[2].number(bounds) };
+  }
+
+  Vec3 direction() const
+  {
+    const Vec3 value = this->vec3(anyCoordinate);
+    if (isZero(value))
+    {
+      this->fail("a direction cannot be zero");
+    }
+    return value;
+  }
+
+  std::string modelPath(const fs::path& folder) const
+  {
+    const std::string given = this->string();
+    const fs::path path = fs::path(given).is_absolute() ? fs::path(given) : folder / given;
+    std::error_code error;
+    if (!fs::is_regular_file(path, error))
+    {
+      this->fail("no such file '" + given + "'");
+    }
+    return path.lexically_normal().string();
+  }
+
+private:
+  std::string child(const char* key) const { return this->Path.empty() ? key : this->Path + "." + key; }
+
+  const json& Value;
+  std::string Path;
+  const std::string& File;
+};
+
+LightSpec readLight(const Checked& node)
+{
+  LightSpec light;
+  node.onlyKeys({ "type", "direction", "position", "color", "ambient", "specular", "range",
+    "attenuation", "follow_camera" });
+  if (node.at("type").oneOf({ "directional", "point" }) == "point")
+  {
+    node.onlyKeys({ "type", "position", "color", "ambient", "specular", "range", "attenuation",
+      "follow_camera" });
+    light.type = LightSpec::Type::Point;
+    light.position = node.at("position").vec3(anyCoordinate);
+    if (node.has("range") && node.has("attenuation"))
+    {
+      node.at("attenuation").fail("give range or attenuation, not both");
+    }
+    if (node.has("range"))
+    {
+      light.range = node.at("range").number(lightRange);
+    }
+    if (node.has("attenuation"))
+    {
+      light.attenuation = node.at("attenuation").vec3(coefficient);
+      if (std::string why = checkAttenuation(light.attenuation); !why.empty())
+      {
+        node.at("attenuation").fail(why);
+      }
+    }
+  }
+  else
+  {
+    node.onlyKeys({ "type", "direction", "color", "ambient", "specular", "follow_camera" });
+    light.direction = node.at("direction").direction();
+  }
+  if (node.has("color"))
+  {
+    light.color = node.at("color").vec3(colorComponent);
+  }
+  if (node.has("ambient"))
+  {
+    light.ambient = node.at("ambient").number(strength);
+  }
+  if (node.has("specular"))
+  {
+    light.specular = node.at("specular").number(strength);
+  }
+  if (node.has("follow_camera"))
+  {
+    light.followCamera = node.at("follow_camera").boolean();
+  }
+  return light;
+}
+
+Vec3 readScale(const Checked& node)
+{
+  if (node.has("scale"))
+  {
+    const Checked scale = node.at("scale"); // one number, or three
+    if (!scale.isNumber())
+    {
+      return scale.vec3(positiveScale);
+    }
+    const double uniform = scale.number(positiveScale);
+    return { uniform, uniform, uniform };
+  }
+  return { 1, 1, 1 };
+}
+
+void readObject(const Checked& node, const fs::path& folder, Scene& scene)
+{
+  if (node.has("scatter"))
+  {
+    node.onlyKeys({ "scatter" });
+    const Checked scatter = node.at("scatter");
+    scatter.onlyKeys({ "model", "count", "seed", "min", "max", "scale", "random_yaw" });
+    ScatterSpec spec;
+    spec.model = scatter.at("model").modelPath(folder);
+    spec.count = static_cast<int>(scatter.at("count").integer(1, 100000));
+    if (scatter.has("seed"))
+    {
+      spec.seed = static_cast<unsigned>(scatter.at("seed").integer(0, 4294967295LL));
+    }
+    spec.min = scatter.at("min").vec3(anyCoordinate);
+    spec.max = scatter.at("max").vec3(anyCoordinate);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (spec.max[k] < spec.min[k])
+      {
+        scatter.at("max").fail("each component must be at least min's");
+      }
+    }
+    if (scatter.has("scale"))
+    {
+      spec.scale = scatter.at("scale").number(positiveScale);
+    }
+    if (scatter.has("random_yaw"))
+    {
+      spec.randomYaw = scatter.at("random_yaw").boolean();
+    }
+    scene.scatters.push_back(spec);
+    return;
+  }
+  node.onlyKeys({ "model", "position", "rotation", "scale", "shading" });
+  ObjectSpec object;
+  object.model = node.at("model").modelPath(folder);
+  if (node.has("position"))
+  {
+    object.position = node.at("position").vec3(anyCoordinate);
+  }
+  if (node.has("rotation"))
+  {
+    object.rotation = node.at("rotation").vec3({ -36000, 36000 });
+  }
+  object.scale = readScale(node);
+  if (node.has("shading"))
+  {
+    object.shading = node.at("shading").oneOf({ "blinn-phong", "phong" });
+  }
+  scene.objects.push_back(object);
+}
+
+void readCamera(const Checked& node, CameraSpec& camera)
+{
+  node.onlyKeys({ "position", "focal_point", "view_up", "view_angle" });
+  if (node.has("position"))
+  {
+    camera.position = node.at("position").vec3(anyCoordinate);
+  }
+  if (node.has("focal_point"))
+  {
+    camera.focalPoint = node.at("focal_point").vec3(anyCoordinate);
+  }
+  if (node.has("view_up"))
+  {
+    camera.viewUp = node.at("view_up").direction();
+  }
+  if (node.has("view_angle"))
+  {
+    camera.viewAngle = node.at("view_angle").number(viewAngle);
+  }
+  if (camera.position && camera.focalPoint && *camera.position == *camera.focalPoint)
+  {
+    node.at("focal_point").fail("the camera cannot look at its own position");
+  }
+}
+
+// nlohmann says "parse error at line 3, column 5: syntax error ..."; keep line and reason.
+std::string syntaxError(const json::parse_error& error)
+{
+  std::string what = error.what();
+  const size_t at = what.find(" at line ");
+  return at == std::string::npos ? what : what.substr(at + 4);
+}
+}
+
+Scene loadScene(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::error_code error;
+  if (!fs::is_regular_file(path, error) || !in)
+  {
+    throw SceneError(path + ": " + (fs::exists(path, error) ? "cannot be read" : "no such file"));
+  }
+  json document;
+  try
+  {
+    document = json::parse(in);
+  }
+  catch (const json::parse_error& e)
+  {
+    throw SceneError(path + ": " + syntaxError(e));
+  }
+  const Checked root(document, "", path);
+  root.onlyKeys({ "version", "description", "camera", "background", "shading", "lights", "objects" });
+  if (root.has("version") && root.at("version").integer(0, 1000) != 1)
+  {
+    root.at("version").fail("unsupported version (this lablight reads version 1)");
+  }
+  if (root.has("description"))
+  {
+    root.at("description").string();
+  }
+  Scene scene;
+  if (root.has("camera"))
+  {
+    readCamera(root.at("camera"), scene.camera);
+  }
+  if (root.has("background"))
+  {
+    scene.background = root.at("background").vec3(unitColor);
+  }
+  if (root.has("shading"))
+  {
+    scene.shading = root.at("shading").oneOf({ "blinn-phong", "phong" });
+  }
+  if (root.has("lights"))
+  {
+    scene.lights.emplace();
+    for (const Checked& light : root.at("lights").array())
+    {
+      scene.lights->push_back(readLight(light));
+    }
+  }
+  const fs::path folder = fs::path(path).parent_path();
+  if (root.has("objects"))
+  {
+    for (const Checked& object : root.at("objects").array())
+    {
+      readObject(object, folder, scene);
+    }
+  }
+  return scene;
+}
+
+std::optional<std::vector<double>> parseNumbers(const std::string& text, size_t count)
+{
+  std::vector<double> numbers;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    size_t used = 0;
+    try
+    {
+      numbers.push_back(std::stod(item, &used));
+    }
+    catch (const std::exception&)
+    {
+      return std::nullopt;
+    }
+    if (used != item.size() || !std::isfinite(numbers.back()))
+    {
+      return std::nullopt;
+    }
+  }
+  if (numbers.size() != count || (!text.empty() && text.back() == ','))
+  {
+    return std::nullopt;
+  }
+  return numbers;
+}
+
+LightSpec parseLightOption(const std::string& text)
+{
+  const auto fail = [&text](const std::string& what) {
+    throw SceneError("--light '" + text + "': " + what);
+  };
+  std::vector<std::string> parts;
+  std::istringstream in(text);
+  for (std::string part; std::getline(in, part, ':');)
+  {
+    parts.push_back(part);
+  }
+  if (parts.size() < 2)
+  {
+    fail("expected dir:DX,DY,DZ or point:X,Y,Z, then :key=value options");
+  }
+  LightSpec light;
+  if (parts[0] == "point")
+  {
+    light.type = LightSpec::Type::Point;
+  }
+  else if (parts[0] != "dir")
+  {
+    fail("unknown light type '" + parts[0] + "' (expected dir or point)");
+  }
+  const auto vec3 = [&](const std::string& value, const std::string& what) {
+    auto numbers = parseNumbers(value, 3);
+    if (!numbers)
+    {
+      fail(what + ": expected three numbers X,Y,Z, got '" + value + "'");
+    }
+    return Vec3{ (*numbers)[0], (*numbers)[1], (*numbers)[2] };
+  };
+  const auto scalar = [&](const std::string& value, const std::string& what, Bounds bounds) {
+    auto number = parseNumbers(value, 1);
+    if (!number)
+    {
+      fail(what + ": expected a number, got '" + value + "'");
+    }
+    if (!inside((*number)[0], bounds))
+    {
+      fail(what + ": " + outOfRange((*number)[0], bounds));
+    }
+    return (*number)[0];
+  };
+  if (light.type == LightSpec::Type::Point)
+  {
+    light.position = vec3(parts[1], "position");
+  }
+  else
+  {
+    light.direction = vec3(parts[1], "direction");
+    if (isZero(light.direction))
+    {
+      fail("direction: a direction cannot be zero");
+    }
+  }
+  bool attenuationGiven = false;
+  for (size_t i = 2; i < parts.size(); ++i)
+  {
+    const size_t equals = parts[i].find('=');
+    const std::string key = parts[i].substr(0, equals);
+    const std::string value = equals == std::string::npos ? "" : parts[i].substr(equals + 1);
+    if (equals == std::string::npos)
+    {
+      fail("expected key=value, got '" + parts[i] + "'");
+    }
+    if (key == "color")
+    {
+      light.color = vec3(value, "color");
+      for (double c : light.color)
+      {
+        if (!inside(c, colorComponent))
+        {
+          fail("color: " + outOfRange(c, colorComponent));
+        }
+      }
+    }
+    else if (key == "ambient")
+    {
+      light.ambient = scalar(value, "ambient", strength);
+    }
+    else if (key == "specular")
+    {
+      light.specular = scalar(value, "specular", strength);
+    }
+    else if (light.type == LightSpec::Type::Point && (key == "range" || key == "att"))
+    {
+      if (attenuationGiven)
+      {
+        fail("give range or att, once");
+      }
+      attenuationGiven = true;
+      if (key == "range")
+      {
+        light.range = scalar(value, "range", lightRange);
+      }
+      else
+      {
+        light.attenuation = vec3(value, "att");
+        for (double k : light.attenuation)
+        {
+          if (!inside(k, coefficient))
+          {
+            fail("att: " + outOfRange(k, coefficient));
+          }
+        }
+        if (std::string why = checkAttenuation(light.attenuation); !why.empty())
+        {
+          fail("att: " + why);
+        }
+      }
+    }
+    else
+    {
+      fail("unknown key '" + key + "' for a " + (light.type == LightSpec::Type::Point ? "point" : "directional") + " light");
+    }
+  }
+  return light;
+}
+}

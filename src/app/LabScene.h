@@ -1,0 +1,90 @@
+// A scene as the user describes it: a JSON scene file (schema in the README), or models
+// and --light options on the command line. Plain values, checked, not yet built in VTK.
+#ifndef LabScene_h
+#define LabScene_h
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace lablight
+{
+using Vec3 = std::array<double, 3>;
+
+/// A bad scene file or option, with its one-line message ("lab8.json: lights[1].rnage:
+/// unknown key").
+struct SceneError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct LightSpec
+{
+  enum class Type
+  {
+    Directional,
+    Point
+  };
+  Type type = Type::Directional;
+  Vec3 direction{ 0, -1, 0 }; // directional: the way the light travels
+  Vec3 position{ 0, 0, 0 };   // point
+  Vec3 color{ 1, 1, 1 };
+  double ambient = 0.2;  // the lab's ambientStrength
+  double specular = 0.5; // the lab's specularStrength
+  std::optional<double> range; // an Ogre3D row, picked by range
+  Vec3 attenuation{ 1.0, 0.0045, 0.0075 }; // Kc, Kl, Kq: the lab's own example values
+  bool followCamera = false; // given in camera coordinates, moving with the camera
+};
+
+struct ObjectSpec
+{
+  std::string model; // resolved path
+  Vec3 position{ 0, 0, 0 };
+  Vec3 rotation{ 0, 0, 0 }; // degrees about X, then Y, then Z
+  Vec3 scale{ 1, 1, 1 };
+  std::optional<std::string> shading; // per object: blinn-phong or phong
+};
+
+struct ScatterSpec
+{
+  std::string model;
+  int count = 1;
+  unsigned seed = 0;
+  Vec3 min{ 0, 0, 0 };
+  Vec3 max{ 0, 0, 0 };
+  double scale = 1.0;
+  bool randomYaw = true; // each copy turned about Y by a random angle
+};
+
+struct CameraSpec
+{
+  std::optional<Vec3> position;
+  std::optional<Vec3> focalPoint;
+  std::optional<Vec3> viewUp;
+  std::optional<double> viewAngle;
+};
+
+struct Scene
+{
+  CameraSpec camera; // a camera left out is reset to fit the scene
+  std::optional<Vec3> background;
+  std::optional<std::string> shading;
+  std::optional<std::vector<LightSpec>> lights; // none given: the default light rig
+  std::vector<ObjectSpec> objects;
+  std::vector<ScatterSpec> scatters;
+};
+
+/// Reads and checks a scene file; throws SceneError naming the file and the key path.
+Scene loadScene(const std::string& path);
+
+/// Parses one --light value: dir:DX,DY,DZ[:color=R,G,B][:ambient=A][:specular=S] or
+/// point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=...][:ambient=...][:specular=...].
+LightSpec parseLightOption(const std::string& text);
+
+/// "X,Y,Z" (or any count of numbers); nothing when the text is not exactly that.
+std::optional<std::vector<double>> parseNumbers(const std::string& text, size_t count);
+}
+
+#endif
