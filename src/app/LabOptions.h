@@ -3,6 +3,7 @@
 #define LabOptions_h
 
 #include "LabBackend.h"
+#include "LabScene.h"
 
 #include <optional>
 #include <string>
@@ -12,11 +13,18 @@ namespace lablight
 {
 struct Options
 {
-  std::vector<std::string> files;
-  std::string output; // empty: open a window
+  std::vector<std::string> files; // .obj models and .json scenes; none: the lab8 demo
+  std::string output;             // empty: open a window
   int width = 1280;
   int height = 720;
   Backend backend = Backend::Auto;
+  std::optional<std::string> shading; // blinn-phong or phong, over the scene's
+  bool noMaps = false;
+  std::optional<Vec3> background;
+  std::vector<LightSpec> lights; // given: they replace the scene's
+  CameraSpec camera;             // each part given replaces the scene's
+  std::string reference;         // a baseline PNG to compare the render with
+  double referenceThreshold = 0.001;
   bool verbose = false;
   bool quiet = false;
 };

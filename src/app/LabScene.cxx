@@ -321,7 +321,7 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
     scene.scatters.push_back(spec);
     return;
   }
-  node.onlyKeys({ "model", "position", "rotation", "scale", "shading" });
+  node.onlyKeys({ "model", "position", "rotation", "scale" });
   ObjectSpec object;
   object.model = node.at("model").modelPath(folder);
   if (node.has("position"))
@@ -333,10 +333,6 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
     object.rotation = node.at("rotation").vec3({ -36000, 36000 });
   }
   object.scale = readScale(node);
-  if (node.has("shading"))
-  {
-    object.shading = node.at("shading").oneOf({ "blinn-phong", "phong" });
-  }
   scene.objects.push_back(object);
 }
 

@@ -44,7 +44,6 @@ struct ObjectSpec
   Vec3 position{ 0, 0, 0 };
   Vec3 rotation{ 0, 0, 0 }; // degrees about X, then Y, then Z
   Vec3 scale{ 1, 1, 1 };
-  std::optional<std::string> shading; // per object: blinn-phong or phong
 };
 
 struct ScatterSpec
