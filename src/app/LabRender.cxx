@@ -1,6 +1,7 @@
 #include "LabRender.h"
 
-#include <vtkOBJImporter.h>
+#include "vtkLabOBJImporter.h"
+
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -14,12 +15,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 namespace fs = std::filesystem;
 
 namespace lablight
 {
-std::string importModel(const std::string& path, vtkRenderer* renderer)
+std::string importModel(const std::string& path, vtkRenderer* renderer, ImportLog log)
 {
   std::error_code error;
   if (!fs::is_regular_file(path, error))
@@ -30,21 +32,27 @@ std::string importModel(const std::string& path, vtkRenderer* renderer)
   {
     return path + ": cannot be read";
   }
-  const fs::path model(path);
-  vtkNew<vtkOBJImporter> importer;
+  vtkNew<vtkLabOBJImporter> importer;
   importer->SetFileName(path.c_str());
-  const fs::path mtl = fs::path(model).replace_extension(".mtl");
-  if (fs::exists(mtl, error))
-  {
-    importer->SetFileNameMTL(mtl.c_str());
-  }
-  importer->SetTexturePath(model.parent_path().empty() ? "." : model.parent_path().c_str());
   importer->SetRenderWindow(renderer->GetRenderWindow());
-  const int before = renderer->GetActors()->GetNumberOfItems();
   importer->Update();
-  if (renderer->GetActors()->GetNumberOfItems() == before)
+  const auto print = [](const std::vector<std::string>& lines) {
+    for (const std::string& line : lines)
+    {
+      std::cerr << "lablight: warning: " << line << "\n";
+    }
+  };
+  if (!importer->GetErrorMessage().empty())
   {
-    return path + ": nothing could be imported";
+    return importer->GetErrorMessage();
+  }
+  if (log.warnings)
+  {
+    print(importer->GetWarnings());
+  }
+  if (log.details)
+  {
+    print(importer->GetDetails());
   }
   return {};
 }

@@ -9,8 +9,16 @@ class vtkRenderWindow;
 
 namespace lablight
 {
-/// Imports an OBJ model into the renderer; returns an error line, or empty on success.
-std::string importModel(const std::string& path, vtkRenderer* renderer);
+/// What importModel prints on stderr besides errors.
+struct ImportLog
+{
+  bool warnings = true; // off with --quiet
+  bool details = false; // on with --verbose
+};
+
+/// Imports an OBJ model into the renderer with vtkLabOBJImporter, printing its warnings
+/// as `log` says; returns the error line when nothing could be imported, else empty.
+std::string importModel(const std::string& path, vtkRenderer* renderer, ImportLog log);
 
 /// Reserves the output PNG before any work: returns an error line when it cannot be
 /// written. The image goes to a temporary file beside it and is renamed when complete.

@@ -72,7 +72,7 @@ int main(int argc, char** argv)
 
   for (const std::string& file : options.files)
   {
-    if (std::string why = importModel(file, renderer); !why.empty())
+    if (std::string why = importModel(file, renderer, { !options.quiet, options.verbose }); !why.empty())
     {
       return fail(exitcode::badInput, why);
     }

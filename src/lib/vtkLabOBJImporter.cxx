@@ -1,0 +1,259 @@
+#include "vtkLabOBJImporter.h"
+
+#include "LabMapCache.h"
+#include "LabMtl.h"
+#include "LabObjMesh.h"
+#include "LabReadFile.h"
+
+#include <vtkActor.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkTexture.h>
+
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace lablight::obj;
+
+vtkStandardNewMacro(vtkLabOBJImporter);
+
+namespace
+{
+/// The MTL file an `mtllib` line names: the whole rest of the line (names with
+/// spaces), else its first word that is a file (several names on one line).
+fs::path findMtllib(const std::string& written, const fs::path& folder)
+{
+  std::error_code error;
+  if (fs::is_regular_file(folder / written, error))
+  {
+    return folder / written;
+  }
+  std::istringstream words(written);
+  for (std::string word; words >> word;)
+  {
+    if (fs::is_regular_file(folder / word, error))
+    {
+      return folder / word;
+    }
+  }
+  return {};
+}
+
+struct MapSlot
+{
+  const char* key;                 // how MTL files write it
+  const char* sampler;             // the property texture name
+  std::string tinyobj::material_t::*file;
+  tinyobj::texture_option_t tinyobj::material_t::*options;
+};
+
+// The maps the lab's shading reads (lab8-lighting.md), under its sampler names.
+const MapSlot mapSlots[] = {
+  { "map_Kd", "diffuseTexture", &tinyobj::material_t::diffuse_texname, &tinyobj::material_t::diffuse_texopt },
+  { "map_Ks", "specularTexture", &tinyobj::material_t::specular_texname, &tinyobj::material_t::specular_texopt },
+  { "bump", "normalTexture", &tinyobj::material_t::bump_texname, &tinyobj::material_t::bump_texopt },
+  { "norm", "normalTexture", &tinyobj::material_t::normal_texname, &tinyobj::material_t::normal_texopt },
+  { "map_Ke", "emissiveTexture", &tinyobj::material_t::emissive_texname, &tinyobj::material_t::emissive_texopt },
+};
+
+class ActorMaker
+{
+public:
+  ActorMaker(Diagnostics& diagnostics, const char* texturePath)
+    : Report(diagnostics)
+    , TexturePath(texturePath ? texturePath : "")
+  {
+  }
+
+  vtkSmartPointer<vtkActor> make(vtkPolyData* mesh, const Material& material)
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(mesh);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    const tinyobj::material_t& values = material.values;
+    vtkProperty* property = actor->GetProperty();
+    property->SetMaterialName(values.name.c_str());
+    property->SetDiffuseColor(values.diffuse[0], values.diffuse[1], values.diffuse[2]);
+    property->SetSpecularColor(values.specular[0], values.specular[1], values.specular[2]);
+    property->SetSpecularPower(values.shininess); // as written: the lab's shader clamps it
+    property->SetOpacity(values.dissolve);
+    property->SetEmissiveFactor(values.emission[0], values.emission[1], values.emission[2]);
+    for (const MapSlot& slot : mapSlots)
+    {
+      const std::string& name = values.*slot.file;
+      if (name.empty() || property->GetTexture(slot.sampler))
+      {
+        continue;
+      }
+      if (vtkTexture* texture = this->map(values.name, slot.key, name, material.folder, values.*slot.options))
+      {
+        property->SetTexture(slot.sampler, texture);
+        if (slot.file == &tinyobj::material_t::diffuse_texname)
+        {
+          actor->SetTexture(texture); // what plain VTK shading multiplies in
+        }
+      }
+    }
+    return actor;
+  }
+
+private:
+  vtkTexture* map(const std::string& material, const char* key, const std::string& name, const fs::path& folder,
+    const tinyobj::texture_option_t& options)
+  {
+    const std::string where = "material '" + material + "': " + key + " '" + name + "' ";
+    const fs::path file = findMap(name, folder, this->TexturePath);
+    if (file.empty())
+    {
+      this->Report.warning(0, where + "not found; the material keeps its colours");
+      return nullptr;
+    }
+    std::string why;
+    vtkTexture* texture = this->Maps.texture(file, options, why);
+    if (!texture)
+    {
+      this->Report.warning(0, where + why + "; the material keeps its colours");
+    }
+    return texture;
+  }
+
+  Diagnostics& Report;
+  fs::path TexturePath;
+  MapCache Maps;
+};
+}
+
+vtkLabOBJImporter::vtkLabOBJImporter() = default;
+
+vtkLabOBJImporter::~vtkLabOBJImporter()
+{
+  this->SetFileName(nullptr);
+  this->SetFileNameMTL(nullptr);
+  this->SetTexturePath(nullptr);
+}
+
+int vtkLabOBJImporter::ImportBegin()
+{
+  this->ErrorMessage.clear();
+  this->Warnings.clear();
+  this->Details.clear();
+  this->Parts.clear();
+  this->Actors.clear();
+  Diagnostics report;
+  const fs::path model(this->FileName ? this->FileName : "");
+  report.setFile(model.filename().string());
+  const auto finish = [&]() {
+    this->ErrorMessage = report.errorLine();
+    this->Warnings = report.warnings();
+    this->Details = report.details();
+    return report.failed() ? 0 : 1;
+  };
+  if (model.empty())
+  {
+    report.setFile("vtkLabOBJImporter");
+    report.error(0, "no file name given");
+    return finish();
+  }
+  ObjData data;
+  {
+    std::string text;
+    if (std::string why = lablight::readFile(model, text); !why.empty())
+    {
+      report.error(0, why);
+      return finish();
+    }
+    data = parseObj(text, report);
+  }
+  if (report.failed())
+  {
+    return finish();
+  }
+
+  std::map<std::string, Material> materials;
+  bool anyMtl = false;
+  if (this->FileNameMTL && *this->FileNameMTL)
+  {
+    anyMtl = readMtl(this->FileNameMTL, materials, report);
+  }
+  else
+  {
+    for (const Mtllib& mtllib : data.mtllibs)
+    {
+      const fs::path file = findMtllib(mtllib.name, model.parent_path());
+      if (file.empty())
+      {
+        report.warning(mtllib.line, "MTL file '" + mtllib.name + "' not found; default material");
+      }
+      else
+      {
+        anyMtl = readMtl(file, materials, report) || anyMtl;
+      }
+    }
+    if (data.mtllibs.empty())
+    {
+      report.warning(0, "no mtllib: default material");
+    }
+  }
+
+  ActorMaker maker(report, this->TexturePath);
+  for (size_t m = 0; m < data.materialNames.size(); ++m)
+  {
+    vtkSmartPointer<vtkPolyData> mesh = buildMesh(data, static_cast<std::int32_t>(m));
+    if (!mesh)
+    {
+      continue;
+    }
+    const std::string& name = data.materialNames[m];
+    auto found = m == 0 ? materials.end() : materials.find(name);
+    if (found == materials.end() && m != 0 && anyMtl)
+    {
+      report.warning(data.materialLines[m], "material '" + name + "' is not in the MTL; default material");
+    }
+    this->Actors.push_back(maker.make(mesh, found != materials.end() ? found->second : defaultMaterial(name)));
+  }
+  if (this->Actors.empty() && data.elementEnd.empty() && data.numberOfPositions() > 0 && data.badPositions.empty())
+  {
+    report.detail(0, "vertices but no elements: imported as a point cloud");
+    this->Actors.push_back(maker.make(buildPointCloud(data), defaultMaterial("")));
+  }
+  if (this->Actors.empty())
+  {
+    report.error(0, data.elementEnd.empty() && data.numberOfPositions() == 0
+        ? "no vertices, faces, lines or points to import"
+        : "nothing could be imported: every element was skipped");
+  }
+  this->Parts = std::move(data.parts);
+  return finish();
+}
+
+void vtkLabOBJImporter::ImportActors(vtkRenderer* renderer)
+{
+  for (vtkActor* actor : this->Actors)
+  {
+    renderer->AddActor(actor);
+  }
+}
+
+std::string vtkLabOBJImporter::GetOutputsDescription()
+{
+  std::ostringstream out;
+  for (vtkActor* actor : this->Actors)
+  {
+    out << "material '" << actor->GetProperty()->GetMaterialName() << "':\n"
+        << vtkImporter::GetDataSetDescription(vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput()), vtkIndent(1));
+  }
+  return out.str();
+}
+
+void vtkLabOBJImporter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "FileNameMTL: " << (this->FileNameMTL ? this->FileNameMTL : "(none)") << "\n";
+  os << indent << "TexturePath: " << (this->TexturePath ? this->TexturePath : "(none)") << "\n";
+  os << indent << "Actors: " << this->Actors.size() << "\n";
+}

@@ -1,0 +1,80 @@
+/**
+ * vtkLabOBJImporter: imports a Wavefront OBJ model and its MTL materials into a
+ * renderer, as VTK's own importers do (SetFileName, SetRenderWindow, Update), without
+ * vtkOBJImporter's crashes and losses (shared/notes/vtk91-on-debian.md).
+ *
+ * One actor per material, all its faces, lines and points merged into one vtkPolyData
+ * (points, normals, the "TextureCoordinates" array, "VertexColors" when the file has
+ * them, and the cell array "PartId" indexing GetParts()). The material goes onto the
+ * vtkProperty: Kd diffuse colour, Ks specular colour, Ns specular power as written, d
+ * opacity, Ke emissive factor, and the maps as property textures "diffuseTexture",
+ * "specularTexture", "normalTexture" (bump or norm) and "emissiveTexture"; the diffuse
+ * map is also the actor's texture, which plain VTK shading multiplies in.
+ *
+ * Errors: Update never throws or crashes on bad input. When nothing can be imported,
+ * GetErrorMessage() is one line, "file: line N: what" (or "file: what"), and no actor
+ * is added; after a successful import it is empty. Problems that still let the model
+ * through (a missing MTL or map, a bad face) are GetWarnings(), one line each; skipped
+ * unknown keys are GetDetails(), for verbose logging. Nothing is printed.
+ */
+#ifndef vtkLabOBJImporter_h
+#define vtkLabOBJImporter_h
+
+#include "LabObjParse.h"
+
+#include <vtkImporter.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkActor;
+
+class vtkLabOBJImporter : public vtkImporter
+{
+public:
+  static vtkLabOBJImporter* New();
+  vtkTypeMacro(vtkLabOBJImporter, vtkImporter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  /// When set, this MTL file is read instead of the OBJ's `mtllib` files.
+  vtkSetStringMacro(FileNameMTL);
+  vtkGetStringMacro(FileNameMTL);
+  /// A folder where maps are looked for when they are not beside their MTL file.
+  vtkSetStringMacro(TexturePath);
+  vtkGetStringMacro(TexturePath);
+
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+  const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
+  const std::vector<std::string>& GetDetails() const { return this->Details; }
+  /// The (o, g) names of the file, indexed by each cell's "PartId".
+  const std::vector<lablight::obj::Part>& GetParts() const { return this->Parts; }
+  /// The actors of the last import, one per material, in the order of first use.
+  const std::vector<vtkSmartPointer<vtkActor>>& GetImportedActors() const { return this->Actors; }
+
+  std::string GetOutputsDescription() override;
+
+protected:
+  vtkLabOBJImporter();
+  ~vtkLabOBJImporter() override;
+
+  int ImportBegin() override;
+  void ImportActors(vtkRenderer* renderer) override;
+
+private:
+  vtkLabOBJImporter(const vtkLabOBJImporter&) = delete;
+  void operator=(const vtkLabOBJImporter&) = delete;
+
+  char* FileName = nullptr;
+  char* FileNameMTL = nullptr;
+  char* TexturePath = nullptr;
+  std::string ErrorMessage;
+  std::vector<std::string> Warnings;
+  std::vector<std::string> Details;
+  std::vector<lablight::obj::Part> Parts;
+  std::vector<vtkSmartPointer<vtkActor>> Actors;
+};
+
+#endif
