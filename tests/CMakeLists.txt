@@ -37,3 +37,8 @@ lablight_add_test_program(test_backends test_backends.cxx)
 add_dependencies(test_backends lablight)
 add_test(NAME test_backends COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:test_backends>)
 set_tests_properties(test_backends PROPERTIES RESOURCE_LOCK xvfb)
+
+lablight_add_test_program(test_lab_lighting test_lab_lighting.cxx LabLightingReference.cxx
+  LabCheckerTexture.cxx)
+target_link_libraries(test_lab_lighting PRIVATE glm::glm)
+lablight_add_backend_test(test_lab_lighting)

@@ -1,9 +1,11 @@
 // lablight: shows OBJ models under the lab's lighting, in a window or straight to a PNG.
 #include "LabBackend.h"
 #include "LabExitCode.h"
+#include "LabLights.h"
 #include "LabOSMesa.h"
 #include "LabOptions.h"
 #include "LabRender.h"
+#include "LabShading.h"
 
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
@@ -77,6 +79,9 @@ int main(int argc, char** argv)
       return fail(exitcode::badInput, why);
     }
   }
+  // The lab's lighting by default; with no light options yet, one headlight lights the scene.
+  renderer->AddLight(makeHeadlight());
+  applyLabShading(renderer);
   renderer->ResetCamera();
 
   if (!onScreen)

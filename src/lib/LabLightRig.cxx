@@ -1,0 +1,101 @@
+#include "LabLightRig.h"
+
+#include "vtkLabLight.h"
+
+#include <vtkCamera.h>
+#include <vtkLightCollection.h>
+#include <vtkMatrix4x4.h>
+#include <vtkRenderer.h>
+
+#include <atomic>
+#include <string>
+
+namespace lablight
+{
+namespace
+{
+void warnOnce(std::atomic<bool>& warned, const std::string& line)
+{
+  if (!warned.exchange(true))
+  {
+    vtkGenericWarningMacro(<< line);
+  }
+}
+
+Vec3f transformed(vtkMatrix4x4* view, const double p[3], double w)
+{
+  Vec3f out;
+  for (int r = 0; r < 3; ++r)
+  {
+    out[r] = static_cast<float>(view->GetElement(r, 0) * p[0] + view->GetElement(r, 1) * p[1] +
+      view->GetElement(r, 2) * p[2] + view->GetElement(r, 3) * w);
+  }
+  return out;
+}
+
+Vec3f colourOf(vtkLight* light)
+{
+  const double* c = light->GetDiffuseColor();
+  const double i = light->GetIntensity();
+  return { float(i * c[0]), float(i * c[1]), float(i * c[2]) };
+}
+}
+
+LightRig eyeSpaceLights(vtkRenderer* renderer)
+{
+  static std::atomic<bool> tooManyDirectional{ false };
+  static std::atomic<bool> tooManyPoint{ false };
+  static std::atomic<bool> spotIgnored{ false };
+
+  LightRig rig;
+  // Headlights and camera lights were moved to follow the camera before the props render,
+  // so every light's transformed position is in world space here.
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    double position[3];
+    light->GetTransformedPosition(position);
+    const auto ambient = static_cast<float>(vtkLabLight::AmbientStrengthOf(light));
+    const auto specular = static_cast<float>(vtkLabLight::SpecularStrengthOf(light));
+    if (!light->GetPositional())
+    {
+      if (int(rig.directional.size()) == maxDirectionalLights)
+      {
+        warnOnce(tooManyDirectional, "lab shading: more directional lights than the shader's " +
+            std::to_string(maxDirectionalLights) + "; only the first ones are used");
+        continue;
+      }
+      double focal[3];
+      light->GetTransformedFocalPoint(focal);
+      const double direction[3] = { focal[0] - position[0], focal[1] - position[1],
+        focal[2] - position[2] };
+      rig.directional.push_back({ transformed(view, direction, 0.0), colourOf(light), ambient, specular });
+    }
+    else if (light->GetConeAngle() >= 90.0)
+    {
+      if (int(rig.point.size()) == maxPointLights)
+      {
+        warnOnce(tooManyPoint, "lab shading: more point lights than the shader's " +
+            std::to_string(maxPointLights) + "; only the first ones are used");
+        continue;
+      }
+      const double* att = light->GetAttenuationValues();
+      rig.point.push_back({ transformed(view, position, 1.0), colourOf(light),
+        { float(att[0]), float(att[1]), float(att[2]) }, ambient, specular });
+    }
+    else
+    {
+      warnOnce(spotIgnored, "lab shading: spot lights (positional, cone angle < 90) are not "
+                            "part of the lab's model and are ignored");
+    }
+  }
+  return rig;
+}
+}

@@ -1,0 +1,33 @@
+#include "vtkLabLight.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(vtkLabLight);
+
+void vtkLabLight::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AmbientStrength: " << this->AmbientStrength << "\n";
+  os << indent << "SpecularStrength: " << this->SpecularStrength << "\n";
+}
+
+double vtkLabLight::AmbientStrengthOf(vtkLight* light)
+{
+  auto* lab = vtkLabLight::SafeDownCast(light);
+  return lab ? lab->GetAmbientStrength() : DefaultAmbientStrength;
+}
+
+double vtkLabLight::SpecularStrengthOf(vtkLight* light)
+{
+  auto* lab = vtkLabLight::SafeDownCast(light);
+  return lab ? lab->GetSpecularStrength() : DefaultSpecularStrength;
+}
+
+vtkLight* vtkLabLight::ShallowClone()
+{
+  vtkLabLight* clone = vtkLabLight::New();
+  clone->DeepCopy(this);
+  clone->AmbientStrength = this->AmbientStrength;
+  clone->SpecularStrength = this->SpecularStrength;
+  return clone;
+}

@@ -1,0 +1,50 @@
+// vtkLabLight: a vtkLight with the lab's per-light ambient and specular strengths.
+//
+// How the lab's light maps onto vtkLight (any vtkLight works; this class adds two numbers):
+//   colour C           = Intensity x DiffuseColor (vtkLight::SetColor sets it)
+//   ambient strength a = AmbientStrength here; 0.2 for a plain vtkLight
+//   specular strength s = SpecularStrength here; 0.5 for a plain vtkLight
+//   directional        = not Positional; travels from Position towards FocalPoint
+//   point light        = Positional with ConeAngle >= 90, attenuated by AttenuationValues
+//                        (Kc, Kl, Kq) over the eye-space distance
+//   switched off       = ignored; spot lights (cone < 90) are not in the lab and are ignored
+// AmbientColor and SpecularColor of vtkLight are not used.
+#ifndef vtkLabLight_h
+#define vtkLabLight_h
+
+#include <vtkLight.h>
+
+class vtkLabLight : public vtkLight
+{
+public:
+  static vtkLabLight* New();
+  vtkTypeMacro(vtkLabLight, vtkLight);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  static constexpr double DefaultAmbientStrength = 0.2;
+  static constexpr double DefaultSpecularStrength = 0.5;
+
+  vtkSetClampMacro(AmbientStrength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AmbientStrength, double);
+  vtkSetClampMacro(SpecularStrength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SpecularStrength, double);
+
+  /// The strengths of any vtkLight: a vtkLabLight's own, the defaults for others.
+  static double AmbientStrengthOf(vtkLight* light);
+  static double SpecularStrengthOf(vtkLight* light);
+
+  vtkLight* ShallowClone() override;
+
+protected:
+  vtkLabLight() = default;
+  ~vtkLabLight() override = default;
+
+  double AmbientStrength = DefaultAmbientStrength;
+  double SpecularStrength = DefaultSpecularStrength;
+
+private:
+  vtkLabLight(const vtkLabLight&) = delete;
+  void operator=(const vtkLabLight&) = delete;
+};
+
+#endif

@@ -1,0 +1,182 @@
+#include "vtkLabPolyDataMapper.h"
+
+#include "LabLightRig.h"
+
+#include <vtkActor.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLVertexBufferObjectGroup.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkShaderProgram.h>
+
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkLabPolyDataMapper);
+
+namespace
+{
+// The uniform names of every array element, made once rather than every frame.
+struct LightUniformNames
+{
+  struct Directional
+  {
+    std::string direction, colour, ambientStrength, specularStrength;
+  };
+  struct Point
+  {
+    std::string position, colour, attenuation, ambientStrength, specularStrength;
+  };
+  std::vector<Directional> directional;
+  std::vector<Point> point;
+
+  LightUniformNames()
+  {
+    for (int i = 0; i < lablight::maxDirectionalLights; ++i)
+    {
+      const std::string name = "dirLights[" + std::to_string(i) + "].";
+      directional.push_back({ name + "direction", name + "colour", name + "ambientStrength",
+        name + "specularStrength" });
+    }
+    for (int i = 0; i < lablight::maxPointLights; ++i)
+    {
+      const std::string name = "pointLights[" + std::to_string(i) + "].";
+      point.push_back({ name + "position", name + "colour", name + "attenuation",
+        name + "ambientStrength", name + "specularStrength" });
+    }
+  }
+};
+
+const LightUniformNames& lightUniformNames()
+{
+  static const LightUniformNames names;
+  return names;
+}
+
+bool isSurface(const vtkOpenGLHelper& cellBO)
+{
+  return cellBO.PrimitiveType == vtkOpenGLPolyDataMapper::PrimitiveTris ||
+    cellBO.PrimitiveType == vtkOpenGLPolyDataMapper::PrimitiveTriStrips;
+}
+}
+
+void vtkLabPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ShadingModel: " << lablight::shadingModelName(this->ShadingModel) << "\n";
+}
+
+void vtkLabPolyDataMapper::SetShadingModel(lablight::ShadingModel model)
+{
+  if (model != this->ShadingModel)
+  {
+    this->ShadingModel = model;
+    this->Modified(); // rebuilds the shaders
+  }
+}
+
+bool vtkLabPolyDataMapper::LabShades(vtkOpenGLHelper& cellBO, vtkActor* actor)
+{
+  return actor->GetProperty()->GetLighting() && !this->DrawingVertices &&
+    (isSurface(cellBO) || this->RendererLightComplexity[&cellBO] > 0);
+}
+
+bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+{
+  auto& info = this->PrimitiveInfo[&cellBO];
+  auto asked = this->RendererLightComplexity.find(&cellBO);
+  if (asked != this->RendererLightComplexity.end())
+  {
+    info.LastLightComplexity = asked->second; // so that VTK compares like with like
+  }
+  const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
+  this->RendererLightComplexity[&cellBO] = info.LastLightComplexity;
+  if (this->LabShades(cellBO, actor) && info.LastLightComplexity < 1)
+  {
+    info.LastLightComplexity = 1;
+  }
+  return rebuild;
+}
+
+lablight::LabMaps vtkLabPolyDataMapper::MapsOf(vtkActor* actor)
+{
+  lablight::LabMaps maps;
+  bool actorTexture = false;
+  for (const auto& texture : this->GetTextures(actor))
+  {
+    if (texture.second == "diffuseTexture")
+    {
+      maps.diffuse = texture.second;
+    }
+    else if (texture.second == "specularTexture")
+    {
+      maps.specular = texture.second;
+    }
+    actorTexture = actorTexture || texture.second == "actortexture";
+  }
+  if (maps.diffuse.empty() && actorTexture)
+  {
+    maps.diffuse = "actortexture";
+  }
+  const bool haveMaps = !maps.diffuse.empty() || !maps.specular.empty();
+  if (haveMaps && this->VBOs->GetNumberOfComponents("tcoord") != 2)
+  {
+    if (!this->WarnedMapsWithoutTCoords)
+    {
+      vtkWarningMacro(<< "lab shading: the geometry has no 2D texture coordinates; its "
+                         "diffuse and specular maps are ignored");
+      this->WarnedMapsWithoutTCoords = true;
+    }
+    return {};
+  }
+  return maps;
+}
+
+void vtkLabPolyDataMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor)
+{
+  if (this->LabShades(*this->LastBoundBO, actor))
+  {
+    // Substituted before VTK's own replacements, which then find these tags gone.
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
+      lablight::lightingDeclarations(this->ShadingModel, this->MapsOf(actor)));
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", lablight::lightingImplementation());
+    vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", "");
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
+  this->Superclass::ReplaceShaderValues(shaders, ren, actor);
+}
+
+void vtkLabPolyDataMapper::SetLightingShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+{
+  if (!this->LabShades(cellBO, actor))
+  {
+    this->Superclass::SetLightingShaderParameters(cellBO, ren, actor);
+    return;
+  }
+  const lablight::LightRig rig = lablight::eyeSpaceLights(ren);
+  const LightUniformNames& names = lightUniformNames();
+  vtkShaderProgram* program = cellBO.Program;
+  program->SetUniformi("dirLightCount", static_cast<int>(rig.directional.size()));
+  for (size_t i = 0; i < rig.directional.size(); ++i)
+  {
+    const lablight::DirectionalLight& light = rig.directional[i];
+    program->SetUniform3f(names.directional[i].direction.c_str(), light.direction.data());
+    program->SetUniform3f(names.directional[i].colour.c_str(), light.colour.data());
+    program->SetUniformf(names.directional[i].ambientStrength.c_str(), light.ambientStrength);
+    program->SetUniformf(names.directional[i].specularStrength.c_str(), light.specularStrength);
+  }
+  program->SetUniformi("pointLightCount", static_cast<int>(rig.point.size()));
+  for (size_t i = 0; i < rig.point.size(); ++i)
+  {
+    const lablight::PointLight& light = rig.point[i];
+    program->SetUniform3f(names.point[i].position.c_str(), light.position.data());
+    program->SetUniform3f(names.point[i].colour.c_str(), light.colour.data());
+    program->SetUniform3f(names.point[i].attenuation.c_str(), light.attenuation.data());
+    program->SetUniformf(names.point[i].ambientStrength.c_str(), light.ambientStrength);
+    program->SetUniformf(names.point[i].specularStrength.c_str(), light.specularStrength);
+  }
+}

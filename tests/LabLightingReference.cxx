@@ -1,0 +1,51 @@
+#include "LabLightingReference.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace labref
+{
+namespace
+{
+// One light's term before attenuation: (a + max(N.L, 0)) * base + s * k * spec, times C.
+glm::dvec3 term(const glm::dvec3& l, const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& colour,
+  double ambient, double specular, const Material& material, Model model)
+{
+  const double shininess = std::clamp(material.ns, 1.0, 1000.0);
+  double cosine = 0.0;
+  if (model == Model::Phong)
+  {
+    const glm::dvec3 r = 2.0 * glm::dot(n, l) * n - l; // reflect(-L, N)
+    cosine = glm::dot(r, v);
+  }
+  else
+  {
+    cosine = glm::dot(n, glm::normalize(l + v));
+  }
+  const double k = std::pow(std::max(cosine, 0.0), shininess);
+  const double diffuse = std::max(glm::dot(n, l), 0.0);
+  return colour * ((ambient + diffuse) * material.base + specular * k * material.spec);
+}
+}
+
+glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& n, const Material& material,
+  const Lights& lights, Model model)
+{
+  const glm::dvec3 v = glm::normalize(-p);
+  glm::dvec3 colour(0.0);
+  for (const DirectionalLight& light : lights.directional)
+  {
+    const glm::dvec3 l = glm::normalize(-light.direction);
+    colour += term(l, n, v, light.colour, light.ambient, light.specular, material, model);
+  }
+  for (const PointLight& light : lights.point)
+  {
+    const double d = glm::length(light.position - p);
+    const glm::dvec3 l = (light.position - p) / d;
+    const double att =
+      1.0 / (light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d);
+    colour += att * term(l, n, v, light.colour, light.ambient, light.specular, material, model);
+  }
+  return glm::min(colour, glm::dvec3(1.0));
+}
+}
