@@ -41,3 +41,8 @@ set_tests_properties(test_backends PROPERTIES RESOURCE_LOCK xvfb)
 lablight_add_test_program(test_scene test_scene.cxx)
 target_link_libraries(test_scene PRIVATE LabLightApp)
 add_test(NAME test_scene COMMAND test_scene)
+
+lablight_add_test_program(test_lab_lighting test_lab_lighting.cxx LabLightingReference.cxx
+  LabCheckerTexture.cxx)
+target_link_libraries(test_lab_lighting PRIVATE glm::glm)
+lablight_add_backend_test(test_lab_lighting)
