@@ -75,20 +75,18 @@ def crate_texel(u, v, rng_row):
     return (0.62 * light, 0.42 * light, 0.22 * light), (0.06, 0.06, 0.06)
 
 
-def crate(name="crate", size=256):
-    """A unit crate standing on y = 0: wooden planks in a shiny metal rim."""
+def crate_maps(size=256):
+    """crate_diffuse.png and crate_specular.png: wooden planks in a shiny metal rim."""
     rng = random.Random(8)
     rng_row = [rng.random() for _ in range(4)]
-    texels = {}
+    texels = [[crate_texel((x + 0.5) / size, (y + 0.5) / size, rng_row) for x in range(size)]
+              for y in range(size)]
+    write_png(MODELS / "crate_diffuse.png", size, size, lambda x, y: texels[y][x][0])
+    write_png(MODELS / "crate_specular.png", size, size, lambda x, y: texels[y][x][1])
 
-    def texel(x, y):
-        key = (x, y)
-        if key not in texels:
-            texels[key] = crate_texel((x + 0.5) / size, (y + 0.5) / size, rng_row)
-        return texels[key]
 
-    write_png(MODELS / f"{name}_diffuse.png", size, size, lambda x, y: texel(x, y)[0])
-    write_png(MODELS / f"{name}_specular.png", size, size, lambda x, y: texel(x, y)[1])
+def crate(name, material):
+    """A unit crate standing on y = 0, with one material (MTL keys)."""
     faces = [  # (normal, u axis, v axis), each face spans its square
         ((0, 0, 1), (1, 0, 0), (0, 1, 0)), ((0, 0, -1), (-1, 0, 0), (0, 1, 0)),
         ((1, 0, 0), (0, 0, -1), (0, 1, 0)), ((-1, 0, 0), (0, 0, 1), (0, 1, 0)),
@@ -105,8 +103,7 @@ def crate(name="crate", size=256):
     for f in range(6):
         lines.append("f " + " ".join(f"{4 * f + k + 1}/{k + 1}/{f + 1}" for k in range(4)))
     (MODELS / f"{name}.obj").write_text("\n".join(lines) + "\n")
-    write_mtl(name, {name: {"Kd": "1 1 1", "Ks": "1 1 1", "Ns": 64, "d": 1,
-                            "map_Kd": f"{name}_diffuse.png", "map_Ks": f"{name}_specular.png"}})
+    write_mtl(name, {name: material})
 
 
 def ground(name="ground", half=12.0, tiles=12, size=128):
@@ -132,8 +129,24 @@ def ground(name="ground", half=12.0, tiles=12, size=128):
                             "map_Kd": f"{name}_diffuse.png"}})
 
 
+def plane(name, half=5.0, kd="0.1 0.1 0.12", ns=2):
+    """A plain square at y = 0 facing up, of low shininess: where Phong and Blinn-Phong part."""
+    lines = [f"# {name}.obj: a {2 * half:g} x {2 * half:g} plane at y = 0, made by make_models.py",
+             f"mtllib {name}.mtl", f"o {name}",
+             f"v {-half} 0 {half}", f"v {half} 0 {half}", f"v {half} 0 {-half}", f"v {-half} 0 {-half}",
+             "vn 0 1 0", f"usemtl {name}", "f 1//1 2//1 3//1 4//1"]
+    (MODELS / f"{name}.obj").write_text("\n".join(lines) + "\n")
+    write_mtl(name, {name: {"Kd": kd, "Ks": "1 1 1", "Ns": ns, "d": 1}})
+
+
 if __name__ == "__main__":
     MODELS.mkdir(exist_ok=True)
     sphere("sphere")
-    crate()
+    crate_maps()
+    # The lab's figures: flat base colour, diffuse map only, diffuse and specular maps.
+    crate("crate_flat", {"Kd": "1 0.5 0.15", "Ks": "1 1 1", "Ns": 16, "d": 1})
+    crate("crate_diffuse_only", {"Kd": "1 1 1", "Ks": "1 1 1", "Ns": 16, "d": 1, "map_Kd": "crate_diffuse.png"})
+    crate("crate", {"Kd": "1 1 1", "Ks": "1 1 1", "Ns": 16, "d": 1,
+                    "map_Kd": "crate_diffuse.png", "map_Ks": "crate_specular.png"})
     ground()
+    plane("plane")

@@ -2,6 +2,8 @@
 
 #include "vtkLabOBJImporter.h"
 
+#include <vtkActor.h>
+#include <vtkImageData.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -21,7 +23,8 @@ namespace fs = std::filesystem;
 
 namespace lablight
 {
-std::string importModel(const std::string& path, vtkRenderer* renderer, ImportLog log)
+std::string importActors(const std::string& path, vtkRenderer* renderer, ImportLog log,
+  std::vector<vtkSmartPointer<vtkActor>>& actors)
 {
   std::error_code error;
   if (!fs::is_regular_file(path, error))
@@ -54,7 +57,20 @@ std::string importModel(const std::string& path, vtkRenderer* renderer, ImportLo
   {
     print(importer->GetDetails());
   }
+  actors = importer->GetImportedActors();
   return {};
+}
+
+vtkSmartPointer<vtkImageData> grabImage(vtkRenderWindow* window)
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> pixels;
+  pixels->SetInput(window);
+  pixels->SetInputBufferTypeToRGB();
+  pixels->ReadFrontBufferOff();
+  pixels->Update();
+  vtkSmartPointer<vtkImageData> image = pixels->GetOutput();
+  return image;
 }
 
 PngOutput::PngOutput(std::string path)
@@ -97,15 +113,10 @@ std::string PngOutput::reserve()
   return {};
 }
 
-std::string PngOutput::write(vtkRenderWindow* window)
+std::string PngOutput::write(vtkImageData* image)
 {
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> pixels;
-  pixels->SetInput(window);
-  pixels->SetInputBufferTypeToRGB();
-  pixels->ReadFrontBufferOff();
   vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(pixels->GetOutputPort());
+  writer->SetInputData(image);
   writer->SetFileName(this->Temporary.c_str());
   writer->Write();
   if (writer->GetErrorCode() != 0)

@@ -2,8 +2,13 @@
 #ifndef LabRender_h
 #define LabRender_h
 
-#include <string>
+#include <vtkSmartPointer.h>
 
+#include <string>
+#include <vector>
+
+class vtkActor;
+class vtkImageData;
 class vtkRenderer;
 class vtkRenderWindow;
 
@@ -17,8 +22,13 @@ struct ImportLog
 };
 
 /// Imports an OBJ model into the renderer with vtkLabOBJImporter, printing its warnings
-/// as `log` says; returns the error line when nothing could be imported, else empty.
-std::string importModel(const std::string& path, vtkRenderer* renderer, ImportLog log);
+/// as `log` says, and gives its actors; returns the error line when nothing could be
+/// imported, else empty.
+std::string importActors(const std::string& path, vtkRenderer* renderer, ImportLog log,
+  std::vector<vtkSmartPointer<vtkActor>>& actors);
+
+/// Renders the window and reads back its pixels, 8-bit RGB.
+vtkSmartPointer<vtkImageData> grabImage(vtkRenderWindow* window);
 
 /// Reserves the output PNG before any work: returns an error line when it cannot be
 /// written. The image goes to a temporary file beside it and is renamed when complete.
@@ -31,8 +41,8 @@ public:
   PngOutput& operator=(const PngOutput&) = delete;
 
   std::string reserve();
-  /// Renders the window and writes its pixels as 8-bit RGB; returns an error line.
-  std::string write(vtkRenderWindow* window);
+  /// Writes the image to the reserved file, then renames it; returns an error line.
+  std::string write(vtkImageData* image);
 
 private:
   std::string Path;

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -293,7 +294,7 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
   {
     node.onlyKeys({ "scatter" });
     const Checked scatter = node.at("scatter");
-    scatter.onlyKeys({ "model", "count", "seed", "min", "max", "scale", "random_yaw" });
+    scatter.onlyKeys({ "model", "count", "seed", "min", "max", "scale", "random_yaw", "min_distance" });
     ScatterSpec spec;
     spec.model = scatter.at("model").modelPath(folder);
     spec.count = static_cast<int>(scatter.at("count").integer(1, 100000));
@@ -317,6 +318,10 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
     if (scatter.has("random_yaw"))
     {
       spec.randomYaw = scatter.at("random_yaw").boolean();
+    }
+    if (scatter.has("min_distance"))
+    {
+      spec.minDistance = scatter.at("min_distance").number({ 0, huge });
     }
     scene.scatters.push_back(spec);
     return;
@@ -427,6 +432,69 @@ Scene loadScene(const std::string& path)
     }
   }
   return scene;
+}
+
+namespace
+{
+std::string lowerExtension(const std::string& path)
+{
+  std::string extension = fs::path(path).extension().string();
+  for (char& c : extension)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return extension;
+}
+
+template <class T>
+void replaceIfGiven(std::optional<T>& target, const std::optional<T>& given)
+{
+  if (given)
+  {
+    target = given;
+  }
+}
+}
+
+Scene sceneFromFiles(const std::vector<std::string>& files)
+{
+  Scene scene;
+  for (const std::string& file : files)
+  {
+    const std::string extension = lowerExtension(file);
+    if (extension == ".obj")
+    {
+      std::error_code error;
+      if (!fs::is_regular_file(file, error))
+      {
+        throw SceneError(file + ": " + (fs::exists(file, error) ? "not a regular file" : "no such file"));
+      }
+      ObjectSpec object;
+      object.model = file;
+      scene.objects.push_back(object);
+      continue;
+    }
+    if (extension != ".json")
+    {
+      throw SceneError(file + ": not an .obj model or a .json scene");
+    }
+    const Scene more = loadScene(file);
+    scene.objects.insert(scene.objects.end(), more.objects.begin(), more.objects.end());
+    scene.scatters.insert(scene.scatters.end(), more.scatters.begin(), more.scatters.end());
+    overlaySettings(scene, more);
+  }
+  return scene;
+}
+
+void overlaySettings(Scene& scene, const Scene& given)
+{
+  replaceIfGiven(scene.camera.position, given.camera.position);
+  replaceIfGiven(scene.camera.focalPoint, given.camera.focalPoint);
+  replaceIfGiven(scene.camera.viewUp, given.camera.viewUp);
+  replaceIfGiven(scene.camera.viewAngle, given.camera.viewAngle);
+  replaceIfGiven(scene.background, given.background);
+  replaceIfGiven(scene.shading, given.shading);
+  replaceIfGiven(scene.lights, given.lights);
 }
 
 std::optional<std::vector<double>> parseNumbers(const std::string& text, size_t count)

@@ -54,7 +54,8 @@ struct ScatterSpec
   Vec3 min{ 0, 0, 0 };
   Vec3 max{ 0, 0, 0 };
   double scale = 1.0;
-  bool randomYaw = true; // each copy turned about Y by a random angle
+  bool randomYaw = true;    // each copy turned about Y by a random angle
+  double minDistance = 0;   // copies at least this far apart, where the box has room
 };
 
 struct CameraSpec
@@ -77,6 +78,13 @@ struct Scene
 
 /// Reads and checks a scene file; throws SceneError naming the file and the key path.
 Scene loadScene(const std::string& path);
+
+/// The scene of lablight's FILE arguments: .json scenes and .obj models, in order. Objects
+/// add up; a later file's camera parts, background, shading and lights replace earlier ones.
+Scene sceneFromFiles(const std::vector<std::string>& files);
+
+/// Replaces the scene's camera parts, background, shading and lights by those given.
+void overlaySettings(Scene& scene, const Scene& given);
 
 /// Parses one --light value: dir:DX,DY,DZ[:color=R,G,B][:ambient=A][:specular=S] or
 /// point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=...][:ambient=...][:specular=...].

@@ -1,17 +1,20 @@
-// lablight: shows OBJ models under the lab's lighting, in a window or straight to a PNG.
+// lablight: meshes and scenes under the lab's lighting, in a window or straight to a PNG.
 #include "LabBackend.h"
 #include "LabExitCode.h"
-#include "LabLights.h"
 #include "LabOSMesa.h"
 #include "LabOptions.h"
+#include "LabReference.h"
 #include "LabRender.h"
-#include "LabShading.h"
+#include "LabSceneBuilder.h"
 
+#include <vtkImageData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
+#include <filesystem>
 #include <iostream>
+#include <unistd.h>
 
 using namespace lablight;
 
@@ -22,6 +25,90 @@ int fail(int code, const std::string& line)
   std::cerr << "lablight: " << line << "\n";
   return code;
 }
+
+// The lab8 demo scene: installed beside the program, else in the source tree it was built from.
+std::string demoScene()
+{
+  std::error_code error;
+  const auto program = std::filesystem::read_symlink("/proc/self/exe", error);
+  const auto installed = program.parent_path().parent_path() / "share/lablight/scenes/lab8.json";
+  return std::filesystem::exists(installed, error) ? installed.string()
+                                                   : std::string(LABLIGHT_DATA_DIR "/scenes/lab8.json");
+}
+
+Scene sceneOf(const Options& options)
+{
+  Scene scene = sceneFromFiles(options.files.empty() ? std::vector<std::string>{ demoScene() } : options.files);
+  Scene given;
+  given.camera = options.camera;
+  given.background = options.background;
+  given.shading = options.shading;
+  if (!options.lights.empty())
+  {
+    given.lights = options.lights;
+  }
+  overlaySettings(scene, given);
+  return scene;
+}
+
+// Writes the render, compares it with the baseline when asked; returns the exit code.
+int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& output)
+{
+  vtkSmartPointer<vtkImageData> image = grabImage(window);
+  if (!options.output.empty())
+  {
+    if (std::string why = output.write(image); !why.empty())
+    {
+      return fail(exitcode::badInput, why);
+    }
+  }
+  if (options.reference.empty())
+  {
+    return exitcode::done;
+  }
+  const ReferenceComparison comparison = compareWithReference(image, options.reference, options.referenceThreshold);
+  if (comparison.baselineMissing)
+  {
+    PngOutput baseline(options.reference);
+    std::string why = baseline.reserve();
+    why = why.empty() ? baseline.write(image) : why;
+    return fail(why.empty() ? exitcode::referenceMismatch : exitcode::badInput,
+      why.empty() ? options.reference + ": no baseline; the render was written there: look at it, and keep it if it is right" : why);
+  }
+  if (!comparison.problem.empty())
+  {
+    return fail(exitcode::referenceMismatch, options.reference + ": " + comparison.problem);
+  }
+  if (!options.quiet)
+  {
+    std::cout << "reference error " << comparison.error << " (threshold " << options.referenceThreshold
+              << "): " << (comparison.matches ? "match" : "MISMATCH") << "\n";
+  }
+  if (comparison.matches)
+  {
+    return exitcode::done;
+  }
+  const std::string render = options.output.empty()
+    ? std::filesystem::path(options.reference).replace_extension(".render.png").string()
+    : options.output;
+  const std::string difference = std::filesystem::path(render).replace_extension(".diff.png").string();
+  for (const auto& [path, picture] : { std::pair{ render, image.Get() }, std::pair{ difference, comparison.difference.Get() } })
+  {
+    if (path == options.output)
+    {
+      continue; // already written
+    }
+    PngOutput file(path);
+    std::string why = file.reserve();
+    why = why.empty() ? file.write(picture) : why;
+    if (!why.empty())
+    {
+      return fail(exitcode::badInput, why);
+    }
+  }
+  return fail(exitcode::referenceMismatch, options.reference + ": the render differs (error " +
+      std::to_string(comparison.error) + "); wrote " + render + " and " + difference);
+}
 }
 
 int main(int argc, char** argv)
@@ -31,7 +118,7 @@ int main(int argc, char** argv)
   {
     return *stop;
   }
-  const bool onScreen = options.output.empty();
+  const bool onScreen = options.output.empty() && options.reference.empty();
   if (onScreen && !(options.backend == Backend::Auto || options.backend == Backend::X))
   {
     return fail(exitcode::badUsage,
@@ -41,9 +128,14 @@ int main(int argc, char** argv)
   {
     return fail(exitcode::badUsage, "no display to open a window on: give --output PNG");
   }
-  if (options.files.empty())
+  Scene scene;
+  try
   {
-    return fail(exitcode::badUsage, "no model given (see --help)");
+    scene = sceneOf(options);
+  }
+  catch (const SceneError& e)
+  {
+    return fail(exitcode::badInput, e.what());
   }
 
   RenderWindowStart start = startRenderWindow(options.backend, onScreen);
@@ -58,7 +150,7 @@ int main(int argc, char** argv)
   }
   // Reserved only now: the OSMesa restart above would leave a temporary file behind.
   PngOutput output(options.output);
-  if (!onScreen)
+  if (!options.output.empty())
   {
     if (std::string why = output.reserve(); !why.empty())
     {
@@ -71,30 +163,23 @@ int main(int argc, char** argv)
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.05, 0.05, 0.08);
   window->AddRenderer(renderer);
-
-  for (const std::string& file : options.files)
+  try
   {
-    if (std::string why = importModel(file, renderer, { !options.quiet, options.verbose }); !why.empty())
-    {
-      return fail(exitcode::badInput, why);
-    }
+    buildScene(scene, renderer, { !options.quiet, options.verbose });
   }
-  // The lab's lighting by default; with no light options yet, one headlight lights the scene.
-  renderer->AddLight(makeHeadlight());
-  applyLabShading(renderer);
-  renderer->ResetCamera();
+  catch (const SceneError& e)
+  {
+    return fail(exitcode::badInput, e.what());
+  }
 
   if (!onScreen)
   {
-    if (std::string why = output.write(window); !why.empty())
+    const int code = writeAndCompare(window, options, output);
+    if (code == exitcode::done && options.verbose)
     {
-      return fail(exitcode::badInput, why);
+      std::cerr << "lablight: rendered on " << backendName(start.backend) << "\n";
     }
-    if (options.verbose)
-    {
-      std::cerr << "lablight: wrote " << options.output << " (" << backendName(start.backend) << ")\n";
-    }
-    return exitcode::done;
+    return code;
   }
   vtkNew<vtkRenderWindowInteractor> interactor;
   interactor->SetRenderWindow(window);

@@ -8,12 +8,15 @@
 #include <vtkRenderer.h>
 
 #include <cstring>
+#include <map>
 
 namespace lablight
 {
 int applyLabShading(vtkRenderer* renderer, ShadingModel model)
 {
   int others = 0;
+  // Actors that shared a mapper share its lab replacement, so their geometry is uploaded once.
+  std::map<vtkMapper*, vtkSmartPointer<vtkLabPolyDataMapper>> replacements;
   vtkActorCollection* actors = renderer->GetActors();
   vtkCollectionSimpleIterator it;
   actors->InitTraversal(it);
@@ -31,9 +34,14 @@ int applyLabShading(vtkRenderer* renderer, ShadingModel model)
       ++others;
       continue;
     }
-    vtkNew<vtkLabPolyDataMapper> lab;
-    lab->ShallowCopy(plain);
-    lab->SetShadingModel(model);
+    auto& lab = replacements[plain];
+    if (!lab)
+    {
+      lab = vtkSmartPointer<vtkLabPolyDataMapper>::New();
+      // vtkPolyDataMapper's copy: vtkOpenGLPolyDataMapper's adds only deprecated shader code.
+      lab->vtkPolyDataMapper::ShallowCopy(plain);
+      lab->SetShadingModel(model);
+    }
     actor->SetMapper(lab);
   }
   return others;

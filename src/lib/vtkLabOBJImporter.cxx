@@ -79,6 +79,7 @@ public:
     property->SetMaterialName(values.name.c_str());
     property->SetDiffuseColor(values.diffuse[0], values.diffuse[1], values.diffuse[2]);
     property->SetSpecularColor(values.specular[0], values.specular[1], values.specular[2]);
+    property->SetSpecular(1.0); // VTK's default 0 would scale Ks away
     property->SetSpecularPower(values.shininess); // as written: the lab's shader clamps it
     property->SetOpacity(values.dissolve);
     property->SetEmissiveFactor(values.emission[0], values.emission[1], values.emission[2]);

@@ -1,0 +1,247 @@
+#include "LabSceneBuilder.h"
+
+#include "LabAttenuation.h"
+#include "LabLights.h"
+#include "LabShading.h"
+#include "vtkLabOBJImporter.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTransform.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <random>
+
+namespace lablight
+{
+namespace
+{
+vtkSmartPointer<vtkMatrix4x4> placement(const Vec3& position, const Vec3& rotation, const Vec3& scale)
+{
+  vtkNew<vtkTransform> transform;
+  transform->PostMultiply(); // each call applies after the previous ones
+  transform->Scale(scale.data());
+  transform->RotateX(rotation[0]);
+  transform->RotateY(rotation[1]);
+  transform->RotateZ(rotation[2]);
+  transform->Translate(position.data());
+  auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+  matrix->DeepCopy(transform->GetMatrix());
+  return matrix;
+}
+
+// The models of a scene, each imported once; later copies share mapper and materials.
+class Models
+{
+public:
+  Models(vtkRenderer* renderer, ImportLog log)
+    : Renderer(renderer), Log(log)
+  {
+  }
+
+  void place(const std::string& path, vtkMatrix4x4* matrix)
+  {
+    auto found = this->Imported.find(path);
+    if (found == this->Imported.end())
+    {
+      std::vector<vtkSmartPointer<vtkActor>> actors;
+      if (std::string why = importActors(path, this->Renderer, this->Log, actors); !why.empty())
+      {
+        throw SceneError(why);
+      }
+      for (vtkActor* actor : actors)
+      {
+        actor->SetUserMatrix(matrix);
+      }
+      this->Imported.emplace(path, actors);
+      return;
+    }
+    for (vtkActor* original : found->second)
+    {
+      vtkNew<vtkActor> copy;
+      copy->SetMapper(original->GetMapper());
+      copy->SetProperty(original->GetProperty());
+      copy->SetTexture(original->GetTexture());
+      copy->SetUserMatrix(matrix);
+      this->Renderer->AddActor(copy);
+    }
+  }
+
+private:
+  vtkRenderer* Renderer;
+  ImportLog Log;
+  std::map<std::string, std::vector<vtkSmartPointer<vtkActor>>> Imported;
+};
+
+// A uniform number in [0, 1) from 32 random bits: the same on every platform, unlike
+// std::uniform_real_distribution.
+double unit(std::mt19937& random)
+{
+  return static_cast<double>(random()) / 4294967296.0;
+}
+
+double distance(const Vec3& a, const Vec3& b)
+{
+  return std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
+}
+
+void scatter(const ScatterSpec& spec, Models& models)
+{
+  constexpr int tries = 200; // draws per copy before it stands wherever the last one fell
+  std::mt19937 random(spec.seed);
+  std::vector<Vec3> placed;
+  for (int i = 0; i < spec.count; ++i)
+  {
+    Vec3 position;
+    for (int attempt = 0; attempt < tries; ++attempt)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        position[k] = spec.min[k] + unit(random) * (spec.max[k] - spec.min[k]);
+      }
+      const bool roomy = std::all_of(placed.begin(), placed.end(),
+        [&](const Vec3& other) { return distance(position, other) >= spec.minDistance; });
+      if (roomy)
+      {
+        break;
+      }
+    }
+    placed.push_back(position);
+    const double yaw = unit(random) * 360.0;
+    const Vec3 rotation{ 0, spec.randomYaw ? yaw : 0.0, 0 };
+    models.place(spec.model, placement(position, rotation, { spec.scale, spec.scale, spec.scale }));
+  }
+}
+
+double sceneDiagonal(vtkRenderer* renderer)
+{
+  double bounds[6];
+  renderer->ComputeVisiblePropBounds(bounds);
+  if (bounds[0] > bounds[1])
+  {
+    return 1.0;
+  }
+  return std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+    std::pow(bounds[5] - bounds[4], 2));
+}
+
+// A small unlit sphere in the light's colour where a point light stands.
+vtkSmartPointer<vtkActor> marker(const LightSpec& light, double radius)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(radius);
+  sphere->SetCenter(light.position.data());
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(12);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  const double brightest = std::max({ light.color[0], light.color[1], light.color[2], 1.0 });
+  actor->GetProperty()->SetColor(light.color[0] / brightest, light.color[1] / brightest,
+    light.color[2] / brightest);
+  actor->SetPickable(false);
+  return actor;
+}
+}
+
+vtkSmartPointer<vtkLight> makeLight(const LightSpec& spec)
+{
+  vtkSmartPointer<vtkLabLight> light;
+  if (spec.type == LightSpec::Type::Point)
+  {
+    const Attenuation attenuation = spec.range
+      ? attenuationForRange(*spec.range).preset.attenuation
+      : Attenuation{ spec.attenuation[0], spec.attenuation[1], spec.attenuation[2] };
+    light = makePointLight(spec.position, attenuation, spec.color, spec.ambient, spec.specular);
+  }
+  else
+  {
+    light = makeDirectionalLight(spec.direction, spec.color, spec.ambient, spec.specular);
+  }
+  if (spec.followCamera)
+  {
+    light->SetLightTypeToCameraLight(); // the same numbers, read in camera coordinates
+  }
+  return light;
+}
+
+std::vector<LightSpec> defaultLightRig()
+{
+  LightSpec key;
+  key.direction = { 0.35, -0.45, -1 };
+  key.followCamera = true;
+  return { key };
+}
+
+BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log)
+{
+  Models models(renderer, log);
+  for (const ObjectSpec& object : scene.objects)
+  {
+    models.place(object.model, placement(object.position, object.rotation, object.scale));
+  }
+  for (const ScatterSpec& spec : scene.scatters)
+  {
+    scatter(spec, models);
+  }
+  if (scene.background)
+  {
+    renderer->SetBackground(scene.background->data());
+  }
+  BuiltScene built;
+  built.markerRadius = 0.004 * sceneDiagonal(renderer);
+  for (const LightSpec& spec : scene.lights ? *scene.lights : defaultLightRig())
+  {
+    built.lights.push_back(makeLight(spec));
+    renderer->AddLight(built.lights.back());
+    const bool placed = spec.type == LightSpec::Type::Point && !spec.followCamera;
+    built.markers.push_back(placed ? marker(spec, built.markerRadius) : nullptr);
+  }
+  const auto model = parseShadingModel(scene.shading.value_or("blinn-phong"));
+  applyLabShading(renderer, *model);
+  for (vtkActor* markerActor : built.markers)
+  {
+    if (markerActor)
+    {
+      renderer->AddActor(markerActor); // after the lab shading: markers stay unlit
+    }
+  }
+  placeCamera(scene.camera, renderer);
+  return built;
+}
+
+void placeCamera(const CameraSpec& spec, vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (spec.viewAngle)
+  {
+    camera->SetViewAngle(*spec.viewAngle);
+  }
+  renderer->ResetCamera();
+  if (spec.position)
+  {
+    camera->SetPosition(spec.position->data());
+  }
+  if (spec.focalPoint)
+  {
+    camera->SetFocalPoint(spec.focalPoint->data());
+  }
+  if (spec.viewUp)
+  {
+    camera->SetViewUp(spec.viewUp->data());
+  }
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange();
+}
+}
