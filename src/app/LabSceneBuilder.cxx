@@ -43,13 +43,17 @@ vtkSmartPointer<vtkMatrix4x4> placement(const Vec3& position, const Vec3& rotati
 class Models
 {
 public:
-  Models(vtkRenderer* renderer, ImportLog log)
-    : Renderer(renderer), Log(log)
+  Models(vtkRenderer* renderer, ImportLog log, const Progress& progress, size_t total)
+    : Renderer(renderer), Log(log), Report(progress), Total(total)
   {
   }
 
   void place(const std::string& path, vtkMatrix4x4* matrix)
   {
+    if (this->Report)
+    {
+      this->Report(this->Placed++, this->Total);
+    }
     auto found = this->Imported.find(path);
     if (found == this->Imported.end())
     {
@@ -79,6 +83,9 @@ public:
 private:
   vtkRenderer* Renderer;
   ImportLog Log;
+  const Progress& Report;
+  size_t Total;
+  size_t Placed = 0;
   std::map<std::string, std::vector<vtkSmartPointer<vtkActor>>> Imported;
 };
 
@@ -139,7 +146,6 @@ vtkSmartPointer<vtkActor> marker(const LightSpec& light, double radius)
 {
   vtkNew<vtkSphereSource> sphere;
   sphere->SetRadius(radius);
-  sphere->SetCenter(light.position.data());
   sphere->SetThetaResolution(16);
   sphere->SetPhiResolution(12);
   vtkNew<vtkPolyDataMapper> mapper;
@@ -150,6 +156,7 @@ vtkSmartPointer<vtkActor> marker(const LightSpec& light, double radius)
   const double brightest = std::max({ light.color[0], light.color[1], light.color[2], 1.0 });
   actor->GetProperty()->SetColor(light.color[0] / brightest, light.color[1] / brightest,
     light.color[2] / brightest);
+  actor->SetPosition(light.position[0], light.position[1], light.position[2]);
   actor->SetPickable(false);
   return actor;
 }
@@ -184,9 +191,14 @@ std::vector<LightSpec> defaultLightRig()
   return { key };
 }
 
-BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log)
+BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress)
 {
-  Models models(renderer, log);
+  size_t total = scene.objects.size();
+  for (const ScatterSpec& spec : scene.scatters)
+  {
+    total += static_cast<size_t>(spec.count);
+  }
+  Models models(renderer, log, progress, total);
   for (const ObjectSpec& object : scene.objects)
   {
     models.place(object.model, placement(object.position, object.rotation, object.scale));
@@ -199,14 +211,19 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log)
   {
     renderer->SetBackground(scene.background->data());
   }
+  if (progress)
+  {
+    progress(total, total);
+  }
   BuiltScene built;
-  built.markerRadius = 0.004 * sceneDiagonal(renderer);
-  for (const LightSpec& spec : scene.lights ? *scene.lights : defaultLightRig())
+  built.size = sceneDiagonal(renderer);
+  built.specs = scene.lights ? *scene.lights : defaultLightRig();
+  for (const LightSpec& spec : built.specs)
   {
     built.lights.push_back(makeLight(spec));
     renderer->AddLight(built.lights.back());
     const bool placed = spec.type == LightSpec::Type::Point && !spec.followCamera;
-    built.markers.push_back(placed ? marker(spec, built.markerRadius) : nullptr);
+    built.markers.push_back(placed ? marker(spec, 0.004 * built.size) : nullptr);
   }
   const auto model = parseShadingModel(scene.shading.value_or("blinn-phong"));
   applyLabShading(renderer, *model);

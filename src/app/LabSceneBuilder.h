@@ -8,6 +8,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <vector>
 
 class vtkActor;
@@ -18,14 +19,18 @@ namespace lablight
 {
 struct BuiltScene
 {
-  std::vector<vtkSmartPointer<vtkLight>> lights; // in the scene's order
+  std::vector<LightSpec> specs;                   // the lights as described
+  std::vector<vtkSmartPointer<vtkLight>> lights;  // as built, in the same order
   std::vector<vtkSmartPointer<vtkActor>> markers; // per light: its marker, or null
-  double markerRadius = 0;
+  double size = 1; // the diagonal of the objects' bounds
 };
+
+/// How far the scene has loaded: models placed out of all to place.
+using Progress = std::function<void(size_t placed, size_t total)>;
 
 /// Fills the renderer and returns what interaction needs; throws SceneError when a model
 /// cannot be imported. Copies of one model share its geometry and materials.
-BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log);
+BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress = {});
 
 /// Points the camera as the scene says; the parts left out come from a reset to fit.
 void placeCamera(const CameraSpec& camera, vtkRenderer* renderer);

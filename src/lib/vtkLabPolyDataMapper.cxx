@@ -75,6 +75,15 @@ void vtkLabPolyDataMapper::SetShadingModel(lablight::ShadingModel model)
   }
 }
 
+void vtkLabPolyDataMapper::SetUseMaps(bool use)
+{
+  if (use != this->UseMaps)
+  {
+    this->UseMaps = use;
+    this->Modified(); // rebuilds the shaders
+  }
+}
+
 bool vtkLabPolyDataMapper::LabShades(vtkOpenGLHelper& cellBO, vtkActor* actor)
 {
   return actor->GetProperty()->GetLighting() && !this->DrawingVertices &&
@@ -102,6 +111,10 @@ bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(
 lablight::LabMaps vtkLabPolyDataMapper::MapsOf(vtkActor* actor)
 {
   lablight::LabMaps maps;
+  if (!this->UseMaps)
+  {
+    return maps;
+  }
   bool actorTexture = false;
   for (const auto& texture : this->GetTextures(actor))
   {

@@ -29,6 +29,10 @@ public:
   void SetShadingModel(lablight::ShadingModel model);
   lablight::ShadingModel GetShadingModel() const { return this->ShadingModel; }
 
+  /// Whether the diffuse and specular maps apply (on by default); off, every texel is 1.
+  void SetUseMaps(bool use);
+  bool GetUseMaps() const { return this->UseMaps; }
+
 protected:
   vtkLabPolyDataMapper() = default;
   ~vtkLabPolyDataMapper() override = default;
@@ -48,6 +52,7 @@ private:
   lablight::LabMaps MapsOf(vtkActor* actor);
 
   lablight::ShadingModel ShadingModel = lablight::ShadingModel::BlinnPhong;
+  bool UseMaps = true;
   // The lighting complexity the renderer asked for, per primitive, before the lab raised
   // it to 1 so that VTK declares the normal and the eye-space position the lab needs.
   std::map<const vtkOpenGLHelper*, int> RendererLightComplexity;

@@ -1,0 +1,281 @@
+#include "LabViewer.h"
+
+#include "LabAttenuation.h"
+#include "LabRender.h"
+#include "vtkLabPolyDataMapper.h"
+
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkImageData.h>
+#include <vtkLight.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace lablight
+{
+namespace
+{
+template <class Change>
+void forEachLabMapper(vtkRenderer* renderer, Change change)
+{
+  vtkActorCollection* actors = renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    if (auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
+    {
+      change(mapper);
+    }
+  }
+}
+
+bool isPointLight(const LightSpec& spec)
+{
+  return spec.type == LightSpec::Type::Point;
+}
+
+// The Ogre3D row a light's coefficients are, or -1.
+int rowOf(const vtkLight* light)
+{
+  double k[3];
+  const_cast<vtkLight*>(light)->GetAttenuationValues(k);
+  const auto& rows = attenuationPresets();
+  for (size_t i = 0; i < rows.size(); ++i)
+  {
+    const Attenuation& a = rows[i].attenuation;
+    if (a.constant == k[0] && a.linear == k[1] && a.quadratic == k[2])
+    {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+void styleText(vtkTextActor* text, int corner)
+{
+  text->GetTextProperty()->SetFontSize(15);
+  text->GetTextProperty()->SetFontFamilyToCourier();
+  text->GetTextProperty()->SetColor(0.9, 0.9, 0.85);
+  text->GetTextProperty()->SetBackgroundColor(0, 0, 0);
+  text->GetTextProperty()->SetBackgroundOpacity(0.55);
+  text->GetTextProperty()->SetVerticalJustification(corner == 0 ? VTK_TEXT_BOTTOM : VTK_TEXT_TOP);
+  text->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  text->SetPosition(0.01, corner == 0 ? 0.01 : 0.99);
+}
+}
+
+LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, ShadingModel model, bool maps)
+  : Renderer(renderer), Scene(std::move(scene)), Model(model), Maps(true)
+{
+  for (size_t i = 0; i < this->Scene.lights.size(); ++i)
+  {
+    this->Rows.push_back(isPointLight(this->Scene.specs[i]) ? rowOf(this->Scene.lights[i]) : -1);
+  }
+  this->selectNextPointLight();
+  this->setMaps(maps);
+}
+
+void LabViewer::setShading(ShadingModel model)
+{
+  this->Model = model;
+  forEachLabMapper(this->Renderer, [model](vtkLabPolyDataMapper* mapper) { mapper->SetShadingModel(model); });
+  this->refresh();
+}
+
+void LabViewer::setMaps(bool on)
+{
+  this->Maps = on;
+  forEachLabMapper(this->Renderer, [on](vtkLabPolyDataMapper* mapper) { mapper->SetUseMaps(on); });
+  this->refresh();
+}
+
+bool LabViewer::lightOn(size_t index) const
+{
+  return index < this->Scene.lights.size() && this->Scene.lights[index]->GetSwitch();
+}
+
+void LabViewer::toggleLight(size_t index)
+{
+  if (index >= this->Scene.lights.size())
+  {
+    return;
+  }
+  vtkLight* light = this->Scene.lights[index];
+  light->SetSwitch(!light->GetSwitch());
+  if (vtkActor* marker = this->Scene.markers[index])
+  {
+    marker->SetVisibility(light->GetSwitch());
+  }
+  this->refresh();
+}
+
+void LabViewer::selectNextPointLight()
+{
+  const int count = static_cast<int>(this->Scene.specs.size());
+  for (int step = 1; step <= count; ++step)
+  {
+    const int candidate = (this->Selected + step + count) % count;
+    if (isPointLight(this->Scene.specs[candidate]))
+    {
+      this->Selected = candidate;
+      break;
+    }
+  }
+  this->refresh();
+}
+
+void LabViewer::moveSelectedLight(double dx, double dy, double dz)
+{
+  if (this->Selected < 0)
+  {
+    return;
+  }
+  const double step = 0.02 * this->Scene.size;
+  vtkLight* light = this->Scene.lights[this->Selected];
+  double* p = light->GetPosition();
+  light->SetPosition(p[0] + dx * step, p[1] + dy * step, p[2] + dz * step);
+  if (vtkActor* marker = this->Scene.markers[this->Selected])
+  {
+    marker->SetPosition(light->GetPosition());
+  }
+  this->refresh();
+}
+
+void LabViewer::stepRange(int rows)
+{
+  if (this->Selected < 0)
+  {
+    return;
+  }
+  const int last = static_cast<int>(attenuationPresets().size()) - 1;
+  int& row = this->Rows[this->Selected];
+  if (row < 0) // custom coefficients: start from the row that reaches as far
+  {
+    double k[3];
+    this->Scene.lights[this->Selected]->GetAttenuationValues(k);
+    row = 0;
+    while (row < last && attenuationPresets()[row].attenuation.linear > k[1])
+    {
+      ++row;
+    }
+  }
+  else
+  {
+    row = std::max(0, std::min(last, row + rows));
+  }
+  const Attenuation& a = attenuationPresets()[row].attenuation;
+  this->Scene.lights[this->Selected]->SetAttenuationValues(a.constant, a.linear, a.quadratic);
+  this->refresh();
+}
+
+int LabViewer::rangeRow(size_t index) const
+{
+  return index < this->Rows.size() ? this->Rows[index] : -1;
+}
+
+void LabViewer::resetCamera()
+{
+  this->Renderer->ResetCamera();
+  this->refresh();
+}
+
+std::string LabViewer::saveScreenshot()
+{
+  std::string name;
+  for (int n = 1;; ++n)
+  {
+    name = "lablight-" + std::to_string(n) + ".png";
+    std::error_code error;
+    if (!std::filesystem::exists(name, error))
+    {
+      break;
+    }
+  }
+  PngOutput output(name);
+  std::string why = output.reserve();
+  if (why.empty())
+  {
+    why = output.write(grabImage(this->Renderer->GetRenderWindow()));
+  }
+  return why.empty() ? name : why;
+}
+
+std::string LabViewer::legend() const
+{
+  std::ostringstream text;
+  text << shadingModelName(this->Model) << ", maps " << (this->Maps ? "on" : "off");
+  for (size_t i = 0; i < this->Scene.lights.size(); ++i)
+  {
+    const LightSpec& spec = this->Scene.specs[i];
+    text << "\n" << (static_cast<int>(i) == this->Selected ? '>' : ' ') << (i + 1) << ' '
+         << (isPointLight(spec) ? "point" : "directional") << (spec.followCamera ? " (camera)" : "")
+         << (this->lightOn(i) ? "" : " off");
+    if (isPointLight(spec))
+    {
+      const int row = this->Rows[i];
+      if (row >= 0)
+      {
+        text << ", range " << attenuationPresets()[row].range;
+      }
+      else
+      {
+        double k[3];
+        this->Scene.lights[i]->GetAttenuationValues(k);
+        text << ", att " << k[0] << " " << k[1] << " " << k[2];
+      }
+    }
+  }
+  text << "\nH: keys";
+  return text.str();
+}
+
+const char* LabViewer::keyHelp()
+{
+  return "B        Blinn-Phong / Phong\n"
+         "M        maps on / off\n"
+         "1-9      light i on / off\n"
+         "Tab      select the next point light\n"
+         "arrows   move it in X and Z\n"
+         "PgUp/Dn  move it in Y\n"
+         "+ / -    its Ogre3D range row\n"
+         "R        reset the camera\n"
+         "S        save a screenshot\n"
+         "H        this help\n"
+         "Q        quit";
+}
+
+void LabViewer::showOverlays()
+{
+  styleText(this->Legend, 0);
+  styleText(this->Help, 1);
+  this->Help->SetInput(keyHelp());
+  this->Help->SetVisibility(false);
+  this->Renderer->AddActor2D(this->Legend);
+  this->Renderer->AddActor2D(this->Help);
+  this->Legend->SetInput(this->legend().c_str());
+}
+
+void LabViewer::toggleHelp()
+{
+  this->Help->SetVisibility(!this->Help->GetVisibility());
+  this->refresh();
+}
+
+bool LabViewer::helpShown() const
+{
+  return this->Help->GetVisibility();
+}
+
+void LabViewer::refresh()
+{
+  this->Legend->SetInput(this->legend().c_str());
+}
+}

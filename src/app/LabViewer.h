@@ -1,0 +1,68 @@
+// What the interactive keys change in a built scene: the shading model, the maps, which
+// lights are on, and where the selected point light stands and how far it reaches.
+#ifndef LabViewer_h
+#define LabViewer_h
+
+#include "LabSceneBuilder.h"
+#include "LabShadingModel.h"
+
+#include <vtkNew.h>
+
+#include <string>
+
+class vtkRenderer;
+class vtkTextActor;
+
+namespace lablight
+{
+class LabViewer
+{
+public:
+  LabViewer(vtkRenderer* renderer, BuiltScene scene, ShadingModel model, bool maps);
+
+  ShadingModel shading() const { return this->Model; }
+  void setShading(ShadingModel model);
+  bool maps() const { return this->Maps; }
+  void setMaps(bool on);
+
+  size_t lightCount() const { return this->Scene.lights.size(); }
+  bool lightOn(size_t index) const;
+  void toggleLight(size_t index); // no such light: nothing happens
+
+  /// The selected point light's index among all lights, or -1 when there is none.
+  int selectedLight() const { return this->Selected; }
+  void selectNextPointLight();
+  /// Moves the selected point light by `steps` (each 2% of the scene's size) along X, Y, Z.
+  void moveSelectedLight(double dx, double dy, double dz);
+  /// Steps the selected point light's Ogre3D attenuation row (0 to 11), by range.
+  void stepRange(int rows);
+  /// The row in use, or -1 for custom coefficients.
+  int rangeRow(size_t index) const;
+
+  void resetCamera();
+  /// Writes lablight-N.png in the current folder (the first N not taken); returns its name.
+  std::string saveScreenshot();
+
+  /// The legend shown in a corner: the model, the maps, and each light.
+  std::string legend() const;
+  static const char* keyHelp();
+  /// Adds the legend and the (hidden) key help to the renderer.
+  void showOverlays();
+  void toggleHelp();
+  bool helpShown() const;
+
+private:
+  void refresh(); // writes the legend again
+
+  vtkRenderer* Renderer;
+  BuiltScene Scene;
+  ShadingModel Model;
+  bool Maps;
+  std::vector<int> Rows; // per light: its Ogre3D row, -1 for custom coefficients
+  int Selected = -1;
+  vtkNew<vtkTextActor> Legend;
+  vtkNew<vtkTextActor> Help;
+};
+}
+
+#endif

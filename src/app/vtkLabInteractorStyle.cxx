@@ -1,0 +1,103 @@
+#include "vtkLabInteractorStyle.h"
+
+#include "LabViewer.h"
+
+#include <vtkObjectFactory.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+
+#include <iostream>
+
+vtkStandardNewMacro(vtkLabInteractorStyle);
+
+namespace
+{
+std::string keyOf(vtkRenderWindowInteractor* interactor)
+{
+  const char* sym = interactor->GetKeySym();
+  std::string key = sym ? sym : "";
+  if (key.size() == 1)
+  {
+    key[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(key[0])));
+  }
+  return key;
+}
+}
+
+std::function<void()> vtkLabInteractorStyle::ActionFor(const std::string& key)
+{
+  lablight::LabViewer& viewer = *this->Viewer;
+  using lablight::ShadingModel;
+  if (key == "b")
+  {
+    return [&viewer] {
+      viewer.setShading(viewer.shading() == ShadingModel::BlinnPhong ? ShadingModel::Phong : ShadingModel::BlinnPhong);
+    };
+  }
+  if (key == "m")
+  {
+    return [&viewer] { viewer.setMaps(!viewer.maps()); };
+  }
+  if (key.size() == 1 && key[0] >= '1' && key[0] <= '9')
+  {
+    return [&viewer, key] { viewer.toggleLight(static_cast<size_t>(key[0] - '1')); };
+  }
+  if (key == "Tab")
+  {
+    return [&viewer] { viewer.selectNextPointLight(); };
+  }
+  if (key == "Left" || key == "Right" || key == "Up" || key == "Down")
+  {
+    const double dx = key == "Left" ? -1 : key == "Right" ? 1 : 0;
+    const double dz = key == "Up" ? -1 : key == "Down" ? 1 : 0;
+    return [&viewer, dx, dz] { viewer.moveSelectedLight(dx, 0, dz); };
+  }
+  if (key == "Prior" || key == "Next")
+  {
+    const double dy = key == "Prior" ? 1 : -1;
+    return [&viewer, dy] { viewer.moveSelectedLight(0, dy, 0); };
+  }
+  if (key == "plus" || key == "KP_Add" || key == "equal" || key == "minus" || key == "KP_Subtract")
+  {
+    const int rows = key == "minus" || key == "KP_Subtract" ? -1 : 1;
+    return [&viewer, rows] { viewer.stepRange(rows); };
+  }
+  if (key == "r")
+  {
+    return [&viewer] { viewer.resetCamera(); };
+  }
+  if (key == "s")
+  {
+    return [this, &viewer] {
+      (this->Messages ? *this->Messages : std::cerr) << "lablight: " << viewer.saveScreenshot() << "\n";
+    };
+  }
+  if (key == "h")
+  {
+    return [&viewer] { viewer.toggleHelp(); };
+  }
+  return {};
+}
+
+void vtkLabInteractorStyle::OnKeyPress()
+{
+  if (this->Viewer)
+  {
+    if (auto action = this->ActionFor(keyOf(this->Interactor)))
+    {
+      action();
+      this->Interactor->GetRenderWindow()->Render();
+      return;
+    }
+  }
+  this->Superclass::OnKeyPress();
+}
+
+void vtkLabInteractorStyle::OnChar()
+{
+  // VTK's own meaning of the lab's keys (s: surfaces, 3: stereo, r: reset...) gives way.
+  if (!this->Viewer || !this->ActionFor(keyOf(this->Interactor)))
+  {
+    this->Superclass::OnChar();
+  }
+}
