@@ -345,6 +345,7 @@ private:
     if (!usable)
     {
       corners.resize(first);
+      ++this->Data.skippedElements;
       return;
     }
     this->Data.elementEnd.push_back(static_cast<std::uint32_t>(corners.size()));

@@ -65,6 +65,7 @@ struct ObjData
   std::vector<long> materialLines;        // where each name was first used
   std::vector<Part> parts;
   std::vector<Mtllib> mtllibs;
+  std::size_t skippedElements = 0;
 
   std::uint32_t elementBegin(std::size_t i) const { return i == 0 ? 0 : this->elementEnd[i - 1]; }
   std::size_t numberOfPositions() const { return this->positions.size() / 3; }

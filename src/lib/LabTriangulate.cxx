@@ -17,8 +17,19 @@ double cross(const Point2& a, const Point2& b, const Point2& c)
   return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
+bool same(const Point2& a, const Point2& b)
+{
+  return a.x == b.x && a.y == b.y;
+}
+
+/// Inside or on the edge of triangle abc; a copy of a corner (a polygon with a hole
+/// joined by a bridge repeats two vertices) does not count.
 bool inside(const Point2& p, const Point2& a, const Point2& b, const Point2& c)
 {
+  if (same(p, a) || same(p, b) || same(p, c))
+  {
+    return false;
+  }
   return cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;
 }
 

@@ -215,7 +215,8 @@ int vtkLabOBJImporter::ImportBegin()
     }
     this->Actors.push_back(maker.make(mesh, found != materials.end() ? found->second : defaultMaterial(name)));
   }
-  if (this->Actors.empty() && data.elementEnd.empty() && data.numberOfPositions() > 0 && data.badPositions.empty())
+  if (this->Actors.empty() && data.elementEnd.empty() && data.skippedElements == 0 && data.numberOfPositions() > 0 &&
+    data.badPositions.empty())
   {
     report.detail(0, "vertices but no elements: imported as a point cloud");
     this->Actors.push_back(maker.make(buildPointCloud(data), defaultMaterial("")));
