@@ -12,6 +12,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 # -Wpedantic is left out: VTK's macros are written `vtkTypeMacro(...);`, an extra `;` to it.
 add_compile_options(-Wall -Wextra)
+# A separate build (build/asan) runs the tests under AddressSanitizer and UBSan.
+option(LABLIGHT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(LABLIGHT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(LabLightDependencies)

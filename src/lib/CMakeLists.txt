@@ -3,6 +3,7 @@ add_library(LabLight SHARED
   LabGlewWithoutGlx.cxx
   LabOSMesa.cxx
   LabMapCache.cxx
+  LabMappedFile.cxx
   LabMtl.cxx
   LabObjDiagnostics.cxx
   LabObjMesh.cxx

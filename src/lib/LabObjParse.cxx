@@ -10,6 +10,8 @@ namespace lablight::obj
 {
 namespace
 {
+constexpr std::ptrdiff_t releaseEvery = 8 << 20; // bytes of text between calls to `parsed`
+
 bool isBlank(char c)
 {
   return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
@@ -110,14 +112,24 @@ public:
   }
 
 private:
+  /// A decimal integer with an optional sign (hand-written: from_chars was a tenth of
+  /// the import).
   static bool integer(const char*& p, const char* last, long& value)
   {
-    const auto [end, status] = std::from_chars(p, last, value);
-    if (status != std::errc())
+    const bool negative = p != last && *p == '-';
+    const char* digit = p + (negative || (p != last && *p == '+'));
+    long magnitude = 0;
+    const char* first = digit;
+    for (; digit != last && *digit >= '0' && *digit <= '9' && digit - first < 18; ++digit)
     {
-      return false;
+      magnitude = magnitude * 10 + (*digit - '0');
     }
-    p = end;
+    if (digit == first || (digit != last && *digit >= '0' && *digit <= '9'))
+    {
+      return false; // no digits, or too many
+    }
+    value = negative ? -magnitude : magnitude;
+    p = digit;
     return true;
   }
 
@@ -133,12 +145,69 @@ private:
   const char* End;
 };
 
+/// How many of each the text holds, counted before parsing so that every array is
+/// allocated once, at its size (growing them was a third of the import time).
+struct Counts
+{
+  size_t positions = 0;
+  size_t texcoords = 0;
+  size_t normals = 0;
+  size_t elements = 0;
+  size_t corners = 0;
+};
+
+Counts count(std::string_view text, const std::function<void(const char*)>& parsed)
+{
+  Counts counts;
+  const char* at = text.data();
+  const char* end = at + text.size();
+  const char* released = at;
+  while (at < end)
+  {
+    const char* lineEnd = static_cast<const char*>(std::memchr(at, '\n', static_cast<size_t>(end - at)));
+    lineEnd = lineEnd ? lineEnd : end;
+    if (lineEnd - at >= 2 && isBlank(at[1]))
+    {
+      if (at[0] == 'v')
+      {
+        ++counts.positions;
+      }
+      else if (at[0] == 'f' || at[0] == 'l' || at[0] == 'p')
+      {
+        ++counts.elements;
+        for (const char* c = at + 1; c + 1 < lineEnd; ++c)
+        {
+          counts.corners += isBlank(*c) && !isBlank(c[1]);
+        }
+      }
+    }
+    else if (lineEnd - at >= 3 && at[0] == 'v' && isBlank(at[2]))
+    {
+      counts.texcoords += at[1] == 't';
+      counts.normals += at[1] == 'n';
+    }
+    at = lineEnd + 1;
+    if (parsed && at - released > releaseEvery)
+    {
+      parsed(at);
+      released = at;
+    }
+  }
+  return counts;
+}
+
 class Parser
 {
 public:
-  Parser(Diagnostics& diagnostics)
+  Parser(Diagnostics& diagnostics, const Counts& counts)
     : Report(diagnostics)
   {
+    this->Data.positions.reserve(3 * counts.positions);
+    this->Data.texcoords.reserve(2 * counts.texcoords);
+    this->Data.normals.reserve(3 * counts.normals);
+    this->Data.corners.reserve(counts.corners);
+    this->Data.elementEnd.reserve(counts.elements);
+    this->Data.elementKind.reserve(counts.elements);
     this->Data.materialNames.push_back("");
     this->Data.materialLines.push_back(0);
     this->Data.parts.push_back({});
@@ -420,7 +489,7 @@ bool refuseEncoding(std::string_view text, Diagnostics& diagnostics)
 }
 }
 
-ObjData parseObj(std::string_view text, Diagnostics& diagnostics)
+ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const std::function<void(const char*)>& parsed)
 {
   if (text.empty())
   {
@@ -435,8 +504,9 @@ ObjData parseObj(std::string_view text, Diagnostics& diagnostics)
   {
     text.remove_prefix(3); // a UTF-8 byte order mark
   }
-  Parser parser(diagnostics);
+  Parser parser(diagnostics, count(text, parsed));
   const char* at = text.data();
+  const char* released = at;
   const char* end = at + text.size();
   long lineNumber = 0;
   while (at < end)
@@ -446,6 +516,11 @@ ObjData parseObj(std::string_view text, Diagnostics& diagnostics)
     LineReader in(at, lineEnd);
     parser.line(in, ++lineNumber);
     at = lineEnd + 1;
+    if (parsed && at - released > releaseEvery)
+    {
+      parsed(at);
+      released = at;
+    }
   }
   return parser.finish();
 }

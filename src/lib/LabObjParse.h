@@ -6,6 +6,7 @@
 #include "LabObjDiagnostics.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -72,7 +73,9 @@ struct ObjData
 };
 
 /// Parses OBJ text; problems go to `diagnostics` (an error when the text cannot be OBJ).
-ObjData parseObj(std::string_view text, Diagnostics& diagnostics);
+/// `parsed`, when given, is called now and then with where the parse has got to.
+ObjData parseObj(std::string_view text, Diagnostics& diagnostics,
+  const std::function<void(const char*)>& parsed = nullptr);
 }
 
 #endif

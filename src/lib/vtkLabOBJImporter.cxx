@@ -3,7 +3,7 @@
 #include "LabMapCache.h"
 #include "LabMtl.h"
 #include "LabObjMesh.h"
-#include "LabReadFile.h"
+#include "LabMappedFile.h"
 
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
@@ -160,13 +160,13 @@ int vtkLabOBJImporter::ImportBegin()
   }
   ObjData data;
   {
-    std::string text;
-    if (std::string why = lablight::readFile(model, text); !why.empty())
+    lablight::MappedFile file;
+    if (std::string why = file.open(model); !why.empty())
     {
       report.error(0, why);
       return finish();
     }
-    data = parseObj(text, report);
+    data = parseObj(file.text(), report, [&file](const char* end) { file.release(end); });
   }
   if (report.failed())
   {

@@ -1,0 +1,60 @@
+#include "LabMappedFile.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace lablight
+{
+MappedFile::~MappedFile()
+{
+  if (this->Data)
+  {
+    munmap(this->Data, this->Size);
+  }
+}
+
+std::string MappedFile::open(const std::filesystem::path& file)
+{
+  std::error_code error;
+  if (!std::filesystem::exists(file, error))
+  {
+    return "does not exist";
+  }
+  if (!std::filesystem::is_regular_file(file, error))
+  {
+    return "is not a regular file";
+  }
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+  {
+    return std::string("cannot be read (") + std::strerror(errno) + ")";
+  }
+  const auto size = std::filesystem::file_size(file, error);
+  if (!error && size > 0)
+  {
+    void* data = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (data != MAP_FAILED)
+    {
+      this->Data = static_cast<char*>(data);
+      this->Size = size;
+      madvise(data, size, MADV_SEQUENTIAL);
+    }
+  }
+  ::close(fd);
+  return this->Data || size == 0 ? std::string() : "cannot be mapped into memory";
+}
+
+void MappedFile::release(const char* end) const
+{
+  const long page = sysconf(_SC_PAGESIZE);
+  const size_t length = static_cast<size_t>(end - this->Data) / page * page;
+  if (length > 0)
+  {
+    madvise(this->Data, length, MADV_DONTNEED);
+  }
+}
+}

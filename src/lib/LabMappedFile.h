@@ -1,0 +1,32 @@
+// A file mapped into memory read-only: parsed in place, with no copy, and the pages
+// already parsed handed back so that they do not add to the process's peak memory.
+#ifndef LabMappedFile_h
+#define LabMappedFile_h
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace lablight
+{
+class MappedFile
+{
+public:
+  MappedFile() = default;
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  /// Maps `file`; returns why it could not ("does not exist", ...), or empty.
+  std::string open(const std::filesystem::path& file);
+  std::string_view text() const { return { this->Data, this->Size }; }
+  /// Drops the pages before `end` from memory (they are read again if touched).
+  void release(const char* end) const;
+
+private:
+  char* Data = nullptr;
+  size_t Size = 0;
+};
+}
+
+#endif
