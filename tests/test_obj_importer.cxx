@@ -315,7 +315,8 @@ TEST_F(ObjImporter, NothingToImportIsOneErrorLine)
     "model.obj: nothing could be imported: every element was skipped");
   EXPECT_EQ(this->importText("# only a comment\n")->GetErrorMessage(),
     "model.obj: no vertices, faces, lines or points to import");
-  EXPECT_EQ(this->importText(std::string("v 0 0 0\n\x01\x02\0binary", 20))->GetErrorMessage(),
+  const char binary[] = "v 0 0 0\n\x01\x02\0binary";
+  EXPECT_EQ(this->importText(std::string(binary, sizeof binary - 1))->GetErrorMessage(),
     "model.obj: line 2: binary data (a NUL byte); not an OBJ text file");
   auto missing = labtest::import((this->Folder / "none.obj").string());
   EXPECT_EQ(missing->GetErrorMessage(), "none.obj: does not exist");
