@@ -6,3 +6,6 @@ function(lablight_add_benchmark target)
 endfunction()
 
 lablight_add_benchmark(bench_backends bench_backends.cxx)
+
+# python3 bench/make_bench_obj.py build/bench/grid.obj && build/bin/bench_obj_import build/bench/grid.obj
+lablight_add_benchmark(bench_obj_import bench_obj_import.cxx)

@@ -14,6 +14,7 @@ add_library(LabLight SHARED
   LabLights.cxx
   LabOSMesa.cxx
   LabMapCache.cxx
+  LabMappedFile.cxx
   LabMtl.cxx
   LabObjDiagnostics.cxx
   LabObjMesh.cxx

@@ -6,6 +6,7 @@
 #include "LabObjDiagnostics.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -65,13 +66,16 @@ struct ObjData
   std::vector<long> materialLines;        // where each name was first used
   std::vector<Part> parts;
   std::vector<Mtllib> mtllibs;
+  std::size_t skippedElements = 0;
 
   std::uint32_t elementBegin(std::size_t i) const { return i == 0 ? 0 : this->elementEnd[i - 1]; }
   std::size_t numberOfPositions() const { return this->positions.size() / 3; }
 };
 
 /// Parses OBJ text; problems go to `diagnostics` (an error when the text cannot be OBJ).
-ObjData parseObj(std::string_view text, Diagnostics& diagnostics);
+/// `parsed`, when given, is called now and then with where the parse has got to.
+ObjData parseObj(std::string_view text, Diagnostics& diagnostics,
+  const std::function<void(const char*)>& parsed = nullptr);
 }
 
 #endif

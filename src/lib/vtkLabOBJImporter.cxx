@@ -3,7 +3,7 @@
 #include "LabMapCache.h"
 #include "LabMtl.h"
 #include "LabObjMesh.h"
-#include "LabReadFile.h"
+#include "LabMappedFile.h"
 
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
@@ -161,13 +161,13 @@ int vtkLabOBJImporter::ImportBegin()
   }
   ObjData data;
   {
-    std::string text;
-    if (std::string why = lablight::readFile(model, text); !why.empty())
+    lablight::MappedFile file;
+    if (std::string why = file.open(model); !why.empty())
     {
       report.error(0, why);
       return finish();
     }
-    data = parseObj(text, report);
+    data = parseObj(file.text(), report, [&file](const char* end) { file.release(end); });
   }
   if (report.failed())
   {
@@ -216,7 +216,8 @@ int vtkLabOBJImporter::ImportBegin()
     }
     this->Actors.push_back(maker.make(mesh, found != materials.end() ? found->second : defaultMaterial(name)));
   }
-  if (this->Actors.empty() && data.elementEnd.empty() && data.numberOfPositions() > 0 && data.badPositions.empty())
+  if (this->Actors.empty() && data.elementEnd.empty() && data.skippedElements == 0 && data.numberOfPositions() > 0 &&
+    data.badPositions.empty())
   {
     report.detail(0, "vertices but no elements: imported as a point cloud");
     this->Actors.push_back(maker.make(buildPointCloud(data), defaultMaterial("")));
