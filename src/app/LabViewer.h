@@ -7,11 +7,11 @@
 #include "LabShadingModel.h"
 
 #include <vtkNew.h>
+#include <vtkTextActor.h>
 
 #include <string>
 
 class vtkRenderer;
-class vtkTextActor;
 
 namespace lablight
 {

@@ -6,12 +6,16 @@
 #include "LabReference.h"
 #include "LabRender.h"
 #include "LabSceneBuilder.h"
+#include "LabViewer.h"
+#include "vtkLabInteractorStyle.h"
 
 #include <vtkImageData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
@@ -49,6 +53,24 @@ Scene sceneOf(const Options& options)
   }
   overlaySettings(scene, given);
   return scene;
+}
+
+// Shows "loading 12/48" on a terminal once loading has taken half a second.
+Progress loadProgress(bool quiet)
+{
+  if (quiet || !isatty(STDERR_FILENO))
+  {
+    return {};
+  }
+  const auto start = std::chrono::steady_clock::now();
+  return [start, shown = false](size_t placed, size_t total) mutable {
+    if (!shown && std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500))
+    {
+      return;
+    }
+    shown = true;
+    std::fprintf(stderr, "\rlablight: loading %zu/%zu models%s", placed, total, placed == total ? "\n" : "");
+  };
 }
 
 // Writes the render, compares it with the baseline when asked; returns the exit code.
@@ -163,14 +185,16 @@ int main(int argc, char** argv)
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.05, 0.05, 0.08);
   window->AddRenderer(renderer);
+  BuiltScene built;
   try
   {
-    buildScene(scene, renderer, { !options.quiet, options.verbose });
+    built = buildScene(scene, renderer, { !options.quiet, options.verbose }, loadProgress(options.quiet));
   }
   catch (const SceneError& e)
   {
     return fail(exitcode::badInput, e.what());
   }
+  LabViewer viewer(renderer, built, *parseShadingModel(scene.shading.value_or("blinn-phong")), !options.noMaps);
 
   if (!onScreen)
   {
@@ -181,7 +205,11 @@ int main(int argc, char** argv)
     }
     return code;
   }
+  viewer.showOverlays();
   vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<vtkLabInteractorStyle> style;
+  style->SetViewer(&viewer);
+  interactor->SetInteractorStyle(style);
   interactor->SetRenderWindow(window);
   window->Render();
   interactor->Start();
