@@ -42,3 +42,10 @@ lablight_add_test_program(test_lab_lighting test_lab_lighting.cxx LabLightingRef
   LabCheckerTexture.cxx)
 target_link_libraries(test_lab_lighting PRIVATE glm::glm)
 lablight_add_backend_test(test_lab_lighting)
+
+lablight_add_test_program(test_lab_presets test_lab_presets.cxx)
+add_test(NAME test_lab_presets COMMAND test_lab_presets)
+
+lablight_add_test_program(test_lab_figures test_lab_figures.cxx LabCheckerTexture.cxx)
+target_link_libraries(test_lab_figures PRIVATE glm::glm)
+lablight_add_backend_test(test_lab_figures)

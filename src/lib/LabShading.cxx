@@ -32,7 +32,8 @@ int applyLabShading(vtkRenderer* renderer, ShadingModel model)
       continue;
     }
     vtkNew<vtkLabPolyDataMapper> lab;
-    lab->ShallowCopy(plain);
+    // vtkOpenGLPolyDataMapper's own copy adds only its deprecated shader-code fields.
+    lab->vtkPolyDataMapper::ShallowCopy(plain);
     lab->SetShadingModel(model);
     actor->SetMapper(lab);
   }
