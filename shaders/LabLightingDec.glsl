@@ -1,6 +1,7 @@
 // The lab's lighting model (shared/lab8-lighting.md), declared in place of VTK's Light::Dec tag.
 // Twin: tests/LabLightingReference.cxx computes the same colour on the CPU for the tests.
-// The mapper defines LAB_MAX_DIR_LIGHTS, LAB_MAX_POINT_LIGHTS and LAB_PHONG before this.
+// The mapper defines LAB_MAX_DIR_LIGHTS, LAB_MAX_POINT_LIGHTS, the counts in use
+// LAB_DIR_LIGHTS and LAB_POINT_LIGHTS, and LAB_PHONG (0 or 1) before this.
 
 struct DirLight
 {
@@ -26,9 +27,7 @@ struct Material
   float shininess;
 };
 
-uniform int dirLightCount;
 uniform DirLight dirLights[LAB_MAX_DIR_LIGHTS];
-uniform int pointLightCount;
 uniform PointLight pointLights[LAB_MAX_POINT_LIGHTS];
 
 float attenuation(PointLight light, float d)

@@ -18,11 +18,11 @@
   vec3 labN = normalVCVSOutput;
   vec3 labV = normalize(-labP);
   vec3 labColour = vec3(0.0);
-  for (int i = 0; i < dirLightCount; ++i)
+  for (int i = 0; i < LAB_DIR_LIGHTS; ++i)
   {
     labColour += dirLightColour(dirLights[i], labN, labV, material);
   }
-  for (int i = 0; i < pointLightCount; ++i)
+  for (int i = 0; i < LAB_POINT_LIGHTS; ++i)
   {
     labColour += pointLightColour(pointLights[i], labP, labN, labV, material);
   }

@@ -90,12 +90,21 @@ bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(
   {
     info.LastLightComplexity = asked->second; // so that VTK compares like with like
   }
-  const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
+  bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
   this->RendererLightComplexity[&cellBO] = info.LastLightComplexity;
-  if (this->LabShades(cellBO, actor) && info.LastLightComplexity < 1)
+  if (!this->LabShades(cellBO, actor))
+  {
+    return rebuild;
+  }
+  if (info.LastLightComplexity < 1)
   {
     info.LastLightComplexity = 1;
   }
+  this->Rig = lablight::eyeSpaceLights(ren);
+  const std::pair<size_t, size_t> counts(this->Rig.directional.size(), this->Rig.point.size());
+  auto& built = this->BuiltLightCounts[&cellBO];
+  rebuild = rebuild || built != counts;
+  built = counts;
   return rebuild;
 }
 
@@ -141,7 +150,8 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
     // Substituted before VTK's own replacements, which then find these tags gone.
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
-      lablight::lightingDeclarations(this->ShadingModel, this->MapsOf(actor)));
+      lablight::lightingDeclarations(this->ShadingModel, this->MapsOf(actor),
+        int(this->Rig.directional.size()), int(this->Rig.point.size())));
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", lablight::lightingImplementation());
     vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", "");
     shaders[vtkShader::Fragment]->SetSource(fs);
@@ -157,10 +167,9 @@ void vtkLabPolyDataMapper::SetLightingShaderParameters(
     this->Superclass::SetLightingShaderParameters(cellBO, ren, actor);
     return;
   }
-  const lablight::LightRig rig = lablight::eyeSpaceLights(ren);
+  const lablight::LightRig& rig = this->Rig; // gathered when the shader was checked
   const LightUniformNames& names = lightUniformNames();
   vtkShaderProgram* program = cellBO.Program;
-  program->SetUniformi("dirLightCount", static_cast<int>(rig.directional.size()));
   for (size_t i = 0; i < rig.directional.size(); ++i)
   {
     const lablight::DirectionalLight& light = rig.directional[i];
@@ -169,7 +178,6 @@ void vtkLabPolyDataMapper::SetLightingShaderParameters(
     program->SetUniformf(names.directional[i].ambientStrength.c_str(), light.ambientStrength);
     program->SetUniformf(names.directional[i].specularStrength.c_str(), light.specularStrength);
   }
-  program->SetUniformi("pointLightCount", static_cast<int>(rig.point.size()));
   for (size_t i = 0; i < rig.point.size(); ++i)
   {
     const lablight::PointLight& light = rig.point[i];

@@ -12,6 +12,7 @@
 #ifndef vtkLabPolyDataMapper_h
 #define vtkLabPolyDataMapper_h
 
+#include "LabLightRig.h"
 #include "LabShaderCode.h"
 #include "LabShadingModel.h"
 
@@ -51,6 +52,9 @@ private:
   // The lighting complexity the renderer asked for, per primitive, before the lab raised
   // it to 1 so that VTK declares the normal and the eye-space position the lab needs.
   std::map<const vtkOpenGLHelper*, int> RendererLightComplexity;
+  // This frame's lights, and the light counts each primitive's shader was built for.
+  lablight::LightRig Rig;
+  std::map<const vtkOpenGLHelper*, std::pair<size_t, size_t>> BuiltLightCounts;
   bool WarnedMapsWithoutTCoords = false;
 };
 
