@@ -62,3 +62,10 @@ lablight_add_backend_test(test_obj_render)
 lablight_add_test_program(test_lablight_import test_lablight_import.cxx)
 add_dependencies(test_lablight_import lablight)
 add_test(NAME test_lablight_import COMMAND test_lablight_import)
+
+lablight_add_test_program(test_lab_presets test_lab_presets.cxx)
+add_test(NAME test_lab_presets COMMAND test_lab_presets)
+
+lablight_add_test_program(test_lab_figures test_lab_figures.cxx LabCheckerTexture.cxx)
+target_link_libraries(test_lab_figures PRIVATE glm::glm)
+lablight_add_backend_test(test_lab_figures)
