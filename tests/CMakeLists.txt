@@ -69,3 +69,18 @@ add_test(NAME test_lab_presets COMMAND test_lab_presets)
 lablight_add_test_program(test_lab_figures test_lab_figures.cxx LabCheckerTexture.cxx)
 target_link_libraries(test_lab_figures PRIVATE glm::glm)
 lablight_add_backend_test(test_lab_figures)
+
+lablight_add_test_program(test_lablight_app test_lablight_app.cxx)
+add_dependencies(test_lablight_app lablight)
+add_test(NAME test_lablight_app COMMAND test_lablight_app)
+
+# Every scene in data/scenes renders headless and matches its baseline (lablight --reference;
+# a missing baseline is written there and the test fails until it is looked at and kept).
+file(GLOB lablight_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenes/*.json)
+foreach(scene ${lablight_scenes})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME scene.${name} COMMAND lablight ${scene} --backend egl --resolution 640,360
+    --output ${PROJECT_BINARY_DIR}/tests/out/scenes/${name}.png
+    --reference ${CMAKE_CURRENT_SOURCE_DIR}/baselines/scenes/${name}.png)
+  set_tests_properties(scene.${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()

@@ -57,9 +57,10 @@ struct Texts
   std::string cameraPosition;
   std::string cameraFocalPoint;
   std::string cameraViewUp;
+  std::string cameraViewAngle;
 };
 
-void convert(const Texts& texts, CLI::App& app, Options& options)
+void convert(const Texts& texts, Options& options)
 {
   parseResolution(texts.resolution, options.width, options.height);
   auto backend = parseBackend(texts.backend);
@@ -110,9 +111,14 @@ void convert(const Texts& texts, CLI::App& app, Options& options)
       throw UsageError("--camera-view-up: a direction cannot be zero");
     }
   }
-  if (app.count("--camera-view-angle") && !(*options.camera.viewAngle > 0 && *options.camera.viewAngle < 180))
+  if (!texts.cameraViewAngle.empty())
   {
-    throw UsageError("--camera-view-angle: expected degrees between 0 and 180");
+    auto degrees = parseNumbers(texts.cameraViewAngle, 1);
+    if (!degrees || !((*degrees)[0] > 0 && (*degrees)[0] < 180))
+    {
+      throw UsageError("--camera-view-angle: expected degrees between 0 and 180, got '" + texts.cameraViewAngle + "'");
+    }
+    options.camera.viewAngle = (*degrees)[0];
   }
   if (options.referenceThreshold < 0)
   {
@@ -131,7 +137,9 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
                "(Blinn-Phong, point lights, diffuse and specular maps).",
     "lablight");
   Texts texts;
-  app.add_option("files", options.files, ".obj models and .json scenes (none: the lab8 demo scene)");
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast); // a repeated option: the last wins
+  app.add_option("files", options.files, ".obj models and .json scenes (none: the lab8 demo scene)")
+    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--output", options.output, "render offscreen to this PNG and exit");
   app.add_option("--resolution", texts.resolution, "image or window size W,H")->capture_default_str();
   app.add_option("--backend", texts.backend, "render backend: auto, osmesa, egl or x")->capture_default_str();
@@ -141,11 +149,12 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--light", texts.lights,
     "replaces the scene's lights (repeatable): dir:DX,DY,DZ[:color=R,G,B][:ambient=A][:specular=S] "
     "or point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S]")
-    ->allow_extra_args(false); // one value per --light, so that files may follow
+    ->allow_extra_args(false) // one value per --light, so that files may follow
+    ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--camera-position", texts.cameraPosition, "camera position X,Y,Z");
   app.add_option("--camera-focal-point", texts.cameraFocalPoint, "camera focal point X,Y,Z");
   app.add_option("--camera-view-up", texts.cameraViewUp, "camera view up X,Y,Z");
-  app.add_option("--camera-view-angle", options.camera.viewAngle, "camera view angle in degrees");
+  app.add_option("--camera-view-angle", texts.cameraViewAngle, "camera view angle in degrees");
   app.add_option("--reference", options.reference,
     "compare the render with this baseline PNG; exit 4 when they differ");
   app.add_option("--reference-threshold", options.referenceThreshold,
@@ -156,7 +165,7 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   try
   {
     app.parse(argc, argv);
-    convert(texts, app, options);
+    convert(texts, options);
   }
   catch (const CLI::CallForHelp& e)
   {

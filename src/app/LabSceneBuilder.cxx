@@ -7,6 +7,7 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkMath.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
@@ -241,11 +242,13 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
 void placeCamera(const CameraSpec& spec, vtkRenderer* renderer)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
+  renderer->ResetCamera(); // fits the scene at VTK's 30 degrees
   if (spec.viewAngle)
   {
     camera->SetViewAngle(*spec.viewAngle);
+    const double half = vtkMath::RadiansFromDegrees(*spec.viewAngle / 2);
+    camera->Dolly(std::tan(half) / std::tan(vtkMath::RadiansFromDegrees(15.0))); // fits it again
   }
-  renderer->ResetCamera();
   if (spec.position)
   {
     camera->SetPosition(spec.position->data());

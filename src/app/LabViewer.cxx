@@ -72,8 +72,8 @@ void styleText(vtkTextActor* text, int corner)
 }
 }
 
-LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, ShadingModel model, bool maps)
-  : Renderer(renderer), Scene(std::move(scene)), Model(model), Maps(true)
+LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera, ShadingModel model, bool maps)
+  : Renderer(renderer), Scene(std::move(scene)), Camera(std::move(camera)), Model(model), Maps(true)
 {
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
@@ -183,7 +183,7 @@ int LabViewer::rangeRow(size_t index) const
 
 void LabViewer::resetCamera()
 {
-  this->Renderer->ResetCamera();
+  placeCamera(this->Camera, this->Renderer);
   this->refresh();
 }
 

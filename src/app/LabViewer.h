@@ -18,7 +18,7 @@ namespace lablight
 class LabViewer
 {
 public:
-  LabViewer(vtkRenderer* renderer, BuiltScene scene, ShadingModel model, bool maps);
+  LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera, ShadingModel model, bool maps);
 
   ShadingModel shading() const { return this->Model; }
   void setShading(ShadingModel model);
@@ -39,6 +39,7 @@ public:
   /// The row in use, or -1 for custom coefficients.
   int rangeRow(size_t index) const;
 
+  /// Back to the scene's camera.
   void resetCamera();
   /// Writes lablight-N.png in the current folder (the first N not taken); returns its name.
   std::string saveScreenshot();
@@ -56,6 +57,7 @@ private:
 
   vtkRenderer* Renderer;
   BuiltScene Scene;
+  CameraSpec Camera;
   ShadingModel Model;
   bool Maps;
   std::vector<int> Rows; // per light: its Ogre3D row, -1 for custom coefficients

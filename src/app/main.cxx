@@ -194,7 +194,7 @@ int main(int argc, char** argv)
   {
     return fail(exitcode::badInput, e.what());
   }
-  LabViewer viewer(renderer, built, *parseShadingModel(scene.shading.value_or("blinn-phong")), !options.noMaps);
+  LabViewer viewer(renderer, built, scene.camera, *parseShadingModel(scene.shading.value_or("blinn-phong")), !options.noMaps);
 
   if (!onScreen)
   {

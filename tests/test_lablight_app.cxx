@@ -1,0 +1,157 @@
+// The lablight program as a user meets it: the demo scene, options and their mistakes,
+// scene-file mistakes, and --reference. Headless (EGL, DISPLAY unset).
+#include "LabProcess.h"
+#include "LabTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+const std::string scenes = labtest::sourcePath("data/scenes/");
+
+std::string out(const std::string& name)
+{
+  fs::create_directories(labtest::binaryPath("tests/out/app"));
+  const std::string path = labtest::binaryPath("tests/out/app/" + name);
+  fs::remove_all(path);
+  return path;
+}
+
+// lablight with these arguments, small and headless.
+labtest::Run runHeadless(std::vector<std::string> arguments)
+{
+  arguments.insert(arguments.begin(), { "--resolution", "320,180", "--backend", "egl" }); // later ones win
+  return labtest::runLablight(arguments, { { "DISPLAY", std::nullopt } });
+}
+
+labtest::Image render(const std::string& name, std::vector<std::string> arguments)
+{
+  const std::string png = out(name);
+  arguments.insert(arguments.end(), { "--output", png });
+  const labtest::Run run = runHeadless(arguments);
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  return fs::exists(png) ? labtest::readPng(png) : labtest::Image{};
+}
+
+// The one line a bad invocation prints, and its exit code.
+void expectFailure(std::vector<std::string> arguments, int code, const std::string& line)
+{
+  arguments.insert(arguments.end(), { "--output", out("never.png") });
+  const labtest::Run run = runHeadless(arguments);
+  EXPECT_EQ(run.exitCode, code) << line;
+  EXPECT_EQ(run.err, "lablight: " + line + "\n");
+  EXPECT_FALSE(fs::exists(out("never.png"))) << "nothing half-written";
+}
+}
+
+TEST(App, NoFileRendersTheLabDemoScene)
+{
+  const labtest::Image demo = render("demo.png", {});
+  const labtest::Image lab8 = render("lab8.png", { scenes + "lab8.json" });
+  ASSERT_EQ(demo.width, 320);
+  EXPECT_EQ(labtest::maxChannelDifference(demo, lab8), 0);
+  EXPECT_GT(labtest::luminanceDeviation(demo), 10.0);
+}
+
+TEST(App, OptionsChangeTheImage)
+{
+  const std::string scene = scenes + "lab-specular-maps.json";
+  const labtest::Image plain = render("plain.png", { scene });
+  const std::vector<std::vector<std::string>> changes = {
+    { "--shading", "phong" },
+    { "--no-maps" },
+    { "--background", "0.5,0.5,0.5" },
+    { "--light", "dir:0,-1,-1:color=1,0,0" },
+    { "--light", "point:0.25,1.5,2.7:range=7" },
+    { "--camera-position", "3,3,3" },
+    { "--camera-focal-point", "0,0,0" },
+    { "--camera-view-up", "1,1,0" },
+    { "--camera-view-angle", "60" },
+  };
+  for (const auto& change : changes)
+  {
+    std::vector<std::string> arguments{ scene };
+    arguments.insert(arguments.end(), change.begin(), change.end());
+    const labtest::Image changed = render("changed.png", arguments);
+    EXPECT_GT(labtest::fractionDifferent(plain, changed, 8), 0.01) << change[0] << " changed nothing";
+  }
+  // The red directional light of --light replaced the scene's white point light.
+  const labtest::Image red = render("red.png", { scene, "--light", "dir:0,-1,-1:color=1,0,0", "--background", "0,0,0" });
+  double green = 0;
+  double redSum = 0;
+  for (size_t i = 0; i < red.rgb.size(); i += 3)
+  {
+    redSum += red.rgb[i];
+    green += red.rgb[i + 1];
+  }
+  EXPECT_GT(redSum, 10 * (green + 1)) << "a white light is still there";
+}
+
+TEST(App, BadOptionsAreOneLineAndExitTwo)
+{
+  expectFailure({ "--shading", "gouraud" }, 2, "--shading: unknown model 'gouraud' (expected blinn-phong or phong)");
+  expectFailure({ "--background", "2,0,0" }, 2, "--background: each component must be between 0 and 1, got '2,0,0'");
+  expectFailure({ "--background", "red" }, 2, "--background: expected three numbers X,Y,Z, got 'red'");
+  expectFailure({ "--light", "point:1,2" }, 2, "--light 'point:1,2': position: expected three numbers X,Y,Z, got '1,2'");
+  expectFailure({ "--light", "spot:0,0,0" }, 2, "--light 'spot:0,0,0': unknown light type 'spot' (expected dir or point)");
+  expectFailure({ "--camera-position", "1,2" }, 2, "--camera-position: expected three numbers X,Y,Z, got '1,2'");
+  expectFailure({ "--camera-view-up", "0,0,0" }, 2, "--camera-view-up: a direction cannot be zero");
+  expectFailure({ "--camera-view-angle", "200" }, 2, "--camera-view-angle: expected degrees between 0 and 180, got '200'");
+  expectFailure({ "--reference-threshold", "-1", "--reference", out("ref.png") }, 2,
+    "--reference-threshold: expected a number of at least 0");
+  expectFailure({ "--verbose", "--quiet" }, 2, "--verbose and --quiet: give one of them");
+  expectFailure({ "--frobnicate" }, 2, "The following argument was not expected: --frobnicate (see --help)");
+}
+
+TEST(App, BadFilesAreOneLineAndExitOne)
+{
+  const std::string folder = out("scenes");
+  fs::create_directories(folder);
+  const std::string bad = folder + "/lab8.json";
+  std::ofstream(bad) << R"({"lights": [{"type": "point", "position": [0, 1, 0]},
+    {"type": "point", "position": [2, 1.5, 0], "rnage": 50}]})";
+  expectFailure({ bad }, 1, bad + ": lights[1].rnage: unknown key");
+  const std::string broken = folder + "/broken.json";
+  std::ofstream(broken) << "{\n  \"version\": 1,\n  \"objects\": [\n}";
+  expectFailure({ broken }, 1,
+    broken + ": line 4, column 1: syntax error while parsing value - unexpected '}'; expected '[', '{', or a literal");
+  expectFailure({ folder + "/model.stl" }, 1, folder + "/model.stl: not an .obj model or a .json scene");
+  expectFailure({ folder + "/none.json" }, 1, folder + "/none.json: no such file");
+  expectFailure({ folder + "/none.obj" }, 1, folder + "/none.obj: no such file");
+}
+
+TEST(App, ReferenceMatchesMismatchesAndMakesNewBaselines)
+{
+  const std::string scene = scenes + "lab-flat.json";
+  const std::string baseline = out("baseline.png");
+  fs::remove(baseline);
+  labtest::Run missing = runHeadless({ scene, "--reference", baseline });
+  EXPECT_EQ(missing.exitCode, 4);
+  EXPECT_EQ(missing.err, "lablight: " + baseline +
+      ": no baseline; the render was written there: look at it, and keep it if it is right\n");
+  ASSERT_TRUE(fs::exists(baseline));
+
+  labtest::Run same = runHeadless({ scene, "--reference", baseline });
+  EXPECT_EQ(same.exitCode, 0) << same.err;
+  EXPECT_EQ(same.out, "reference error 0 (threshold 0.001): match\n");
+
+  const std::string render = out("different.png");
+  const std::string diff = out("different.diff.png");
+  labtest::Run different = runHeadless({ scene, "--reference", baseline, "--output", render, "--background", "0.6,0.2,0.2" });
+  EXPECT_EQ(different.exitCode, 4);
+  EXPECT_NE(different.out.find("MISMATCH"), std::string::npos) << different.out;
+  EXPECT_NE(different.err.find("wrote " + render + " and " + diff), std::string::npos) << different.err;
+  EXPECT_TRUE(fs::exists(render));
+  ASSERT_TRUE(fs::exists(diff));
+  EXPECT_GT(labtest::luminanceDeviation(labtest::readPng(diff)), 1.0) << "the difference image shows the change";
+
+  labtest::Run resized = runHeadless({ scene, "--reference", baseline, "--resolution", "100,100" });
+  EXPECT_EQ(resized.exitCode, 4);
+  EXPECT_NE(resized.err.find("the render is 100x100, the baseline 320x180"), std::string::npos) << resized.err;
+}
