@@ -84,3 +84,9 @@ foreach(scene ${lablight_scenes})
     --reference ${CMAKE_CURRENT_SOURCE_DIR}/baselines/scenes/${name}.png)
   set_tests_properties(scene.${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+
+# The interactive keys, on an X window under Xvfb.
+lablight_add_test_program(test_viewer_keys test_viewer_keys.cxx)
+target_link_libraries(test_viewer_keys PRIVATE LabLightApp)
+add_test(NAME test_viewer_keys COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:test_viewer_keys>)
+set_tests_properties(test_viewer_keys PROPERTIES RESOURCE_LOCK xvfb)
