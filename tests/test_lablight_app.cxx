@@ -93,6 +93,13 @@ TEST(App, OptionsChangeTheImage)
   EXPECT_GT(redSum, 10 * (green + 1)) << "a white light is still there";
 }
 
+TEST(App, AViewUpAlongTheLineOfSightStillShowsTheScene)
+{
+  const labtest::Image top = render("top.png", { scenes + "lab-flat.json", "--camera-position", "0,10,0",
+    "--camera-focal-point", "0,0,0", "--camera-view-up", "0,1,0" });
+  EXPECT_GT(labtest::luminanceDeviation(top), 10.0) << "a camera with no up draws nothing";
+}
+
 TEST(App, BadOptionsAreOneLineAndExitTwo)
 {
   expectFailure({ "--shading", "gouraud" }, 2, "--shading: unknown model 'gouraud' (expected blinn-phong or phong)");

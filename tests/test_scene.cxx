@@ -135,6 +135,8 @@ TEST_F(SceneFile, EveryMistakeNamesTheFileAndTheKeyPath)
     { R"({"camera": {"position": [1,2,3], "focal_point": [1,2,3]}})",
       "camera.focal_point: the camera cannot look at its own position" },
     { R"({"camera": {"fov": 30}})", "camera.fov: unknown key" },
+    { R"({"camera": {"position": [0,10,0], "focal_point": [0,0,0], "view_up": [0,2,0]}})",
+      "camera.view_up: it lies along the line of sight" },
     { R"({"background": [0, 0, 1.5]})", "background[2]: 1.5 is out of range [0, 1]" },
     { R"({"shading": "gouraud"})", "shading: unknown value 'gouraud' (expected blinn-phong, phong)" },
     { R"({"version": 2})", "version: unsupported version (this lablight reads version 1)" },

@@ -364,6 +364,21 @@ void readCamera(const Checked& node, CameraSpec& camera)
   {
     node.at("focal_point").fail("the camera cannot look at its own position");
   }
+  if (camera.position && camera.focalPoint && camera.viewUp)
+  {
+    const Vec3& p = *camera.position;
+    const Vec3& f = *camera.focalPoint;
+    const Vec3& u = *camera.viewUp;
+    const Vec3 d{ f[0] - p[0], f[1] - p[1], f[2] - p[2] };
+    const Vec3 side{ d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0] };
+    const double length = std::sqrt(side[0] * side[0] + side[1] * side[1] + side[2] * side[2]);
+    const double scale = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) *
+      std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    if (length <= 1e-9 * scale)
+    {
+      node.at("view_up").fail("it lies along the line of sight");
+    }
+  }
 }
 
 // nlohmann says "parse error at line 3, column 5: syntax error ..."; keep line and reason.

@@ -189,7 +189,12 @@ std::vector<LightSpec> defaultLightRig()
   LightSpec key;
   key.direction = { 0.35, -0.45, -1 };
   key.followCamera = true;
-  return { key };
+  LightSpec fill = key; // softer, from the right, so that the key light's shadow side shows
+  fill.direction = { -0.6, -0.1, -1 };
+  fill.color = { 0.45, 0.45, 0.5 };
+  fill.ambient = 0.05;
+  fill.specular = 0.1;
+  return { key, fill };
 }
 
 BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress)
@@ -260,6 +265,17 @@ void placeCamera(const CameraSpec& spec, vtkRenderer* renderer)
   if (spec.viewUp)
   {
     camera->SetViewUp(spec.viewUp->data());
+  }
+  double up[3];
+  double forward[3];
+  double side[3];
+  camera->GetViewUp(up);
+  camera->GetDirectionOfProjection(forward);
+  vtkMath::Cross(forward, up, side);
+  if (vtkMath::Norm(side) < 1e-6) // an up along the line of sight: take the nearest axis across it
+  {
+    const bool vertical = std::abs(forward[1]) > 0.9;
+    camera->SetViewUp(0, vertical ? 0 : 1, vertical ? -1 : 0);
   }
   camera->OrthogonalizeViewUp();
   renderer->ResetCameraClippingRange();
