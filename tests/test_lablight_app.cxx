@@ -158,6 +158,12 @@ TEST(App, ReferenceMatchesMismatchesAndMakesNewBaselines)
   ASSERT_TRUE(fs::exists(diff));
   EXPECT_GT(labtest::luminanceDeviation(labtest::readPng(diff)), 1.0) << "the difference image shows the change";
 
+  const std::string notPng = out("not-a.png");
+  std::ofstream(notPng) << "this is text";
+  labtest::Run unreadable = runHeadless({ scene, "--reference", notPng });
+  EXPECT_EQ(unreadable.exitCode, 1);
+  EXPECT_EQ(unreadable.err, "lablight: " + notPng + ": not a PNG that can be read\n");
+
   labtest::Run resized = runHeadless({ scene, "--reference", baseline, "--resolution", "100,100" });
   EXPECT_EQ(resized.exitCode, 4);
   EXPECT_NE(resized.err.find("the render is 100x100, the baseline 320x180"), std::string::npos) << resized.err;

@@ -21,6 +21,7 @@ ReferenceComparison compareWithReference(vtkImageData* render, const std::string
   vtkNew<vtkPNGReader> reader;
   if (!reader->CanReadFile(baseline.c_str()))
   {
+    result.unreadable = true;
     result.problem = baseline + ": not a PNG that can be read";
     return result;
   }

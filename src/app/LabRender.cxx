@@ -131,3 +131,13 @@ std::string PngOutput::write(vtkImageData* image)
   return {};
 }
 }
+
+namespace lablight
+{
+std::string writePngFile(const std::string& path, vtkImageData* image)
+{
+  PngOutput output(path);
+  std::string why = output.reserve();
+  return why.empty() ? output.write(image) : why;
+}
+}

@@ -30,6 +30,9 @@ std::string importActors(const std::string& path, vtkRenderer* renderer, ImportL
 /// Renders the window and reads back its pixels, 8-bit RGB.
 vtkSmartPointer<vtkImageData> grabImage(vtkRenderWindow* window);
 
+/// Writes the image to a PNG at once, through a temporary file; returns an error line.
+std::string writePngFile(const std::string& path, vtkImageData* image);
+
 /// Reserves the output PNG before any work: returns an error line when it cannot be
 /// written. The image goes to a temporary file beside it and is renamed when complete.
 class PngOutput

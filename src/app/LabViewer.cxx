@@ -199,12 +199,7 @@ std::string LabViewer::saveScreenshot()
       break;
     }
   }
-  PngOutput output(name);
-  std::string why = output.reserve();
-  if (why.empty())
-  {
-    why = output.write(grabImage(this->Renderer->GetRenderWindow()));
-  }
+  const std::string why = writePngFile(name, grabImage(this->Renderer->GetRenderWindow()));
   return why.empty() ? name : why;
 }
 

@@ -91,11 +91,15 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
   const ReferenceComparison comparison = compareWithReference(image, options.reference, options.referenceThreshold);
   if (comparison.baselineMissing)
   {
-    PngOutput baseline(options.reference);
-    std::string why = baseline.reserve();
-    why = why.empty() ? baseline.write(image) : why;
-    return fail(why.empty() ? exitcode::referenceMismatch : exitcode::badInput,
-      why.empty() ? options.reference + ": no baseline; the render was written there: look at it, and keep it if it is right" : why);
+    const std::string why = writePngFile(options.reference, image);
+    return why.empty() ? fail(exitcode::referenceMismatch,
+                           options.reference + ": no baseline; the render was written there: look at it, "
+                                               "and keep it if it is right")
+                       : fail(exitcode::badInput, why);
+  }
+  if (comparison.unreadable)
+  {
+    return fail(exitcode::badInput, comparison.problem);
   }
   if (!comparison.problem.empty())
   {
@@ -114,19 +118,11 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
     ? std::filesystem::path(options.reference).replace_extension(".render.png").string()
     : options.output;
   const std::string difference = std::filesystem::path(render).replace_extension(".diff.png").string();
-  for (const auto& [path, picture] : { std::pair{ render, image.Get() }, std::pair{ difference, comparison.difference.Get() } })
+  std::string why = options.output.empty() ? writePngFile(render, image) : std::string();
+  why = why.empty() ? writePngFile(difference, comparison.difference) : why;
+  if (!why.empty())
   {
-    if (path == options.output)
-    {
-      continue; // already written
-    }
-    PngOutput file(path);
-    std::string why = file.reserve();
-    why = why.empty() ? file.write(picture) : why;
-    if (!why.empty())
-    {
-      return fail(exitcode::badInput, why);
-    }
+    return fail(exitcode::badInput, why);
   }
   return fail(exitcode::referenceMismatch, options.reference + ": the render differs (error " +
       std::to_string(comparison.error) + "); wrote " + render + " and " + difference);
