@@ -20,10 +20,34 @@ if(LABLIGHT_SANITIZE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(LabLightDependencies)
+# Installed programs and Python modules find liblablight in the prefix's library folder.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-add_subdirectory(src/lib)
+# The library is a VTK module (src/lib/vtk.module): VTK's packaging and wrapping expect one.
+set(BUILD_SHARED_LIBS ON)
+vtk_module_scan(MODULE_FILES ${PROJECT_SOURCE_DIR}/src/lib/vtk.module
+  REQUEST_MODULES LabLight::LabLight PROVIDES_MODULES lablight_modules ENABLE_TESTS OFF)
+set(LABLIGHT_CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/LabLight)
+# Debian's VTK config carries absolute default destinations, which vtk_module_build
+# refuses: every destination is given here, relative to the prefix.
+vtk_module_build(MODULES ${lablight_modules} PACKAGE LabLight INSTALL_EXPORT LabLight
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  ARCHIVE_DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY_DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME_DESTINATION ${CMAKE_INSTALL_BINDIR}
+  HEADERS_DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lablight
+  CMAKE_DESTINATION ${LABLIGHT_CMAKE_DESTINATION}
+  LICENSE_DESTINATION ${CMAKE_INSTALL_DATADIR}/licenses/lablight
+  HIERARCHY_DESTINATION ${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/LabLight)
+# The library's file keeps its lower-case name, liblablight.so.
+set_target_properties(LabLight PROPERTIES OUTPUT_NAME lablight)
+include(LabLightPackage)
+add_subdirectory(python)
+
 add_subdirectory(src/app)
+install(DIRECTORY data/scenes data/models DESTINATION ${CMAKE_INSTALL_DATADIR}/lablight)
 
 include(CTest)
 if(BUILD_TESTING)

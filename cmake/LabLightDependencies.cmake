@@ -14,6 +14,10 @@ set(LABLIGHT_VTK_COMPONENTS
   ImagingCore
   InteractionStyle
   RenderingCore RenderingOpenGL2 RenderingUI RenderingFreeType RenderingAnnotation)
+# The Python wrapping (python/) builds for the Python that has Debian's vtkmodules, not one
+# found first on PATH. It is found here because VTK's own targets refer to Python3::Module.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of python3-vtk9")
+find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${LABLIGHT_VTK_COMPONENTS})
 
 find_package(OpenGL REQUIRED COMPONENTS EGL)

@@ -3,7 +3,7 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 set(LABLIGHT_XVFB ${XVFB_RUN} -a -s "-screen 0 1920x1080x24")
 
 add_library(LabTestSupport STATIC LabTestSupport.cxx LabProcess.cxx)
-target_link_libraries(LabTestSupport PUBLIC LabLight GTest::gtest GTest::gtest_main)
+target_link_libraries(LabTestSupport PUBLIC LabLight::LabLight ${VTK_LIBRARIES} GTest::gtest GTest::gtest_main)
 target_compile_definitions(LabTestSupport PUBLIC
   LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LABLIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
@@ -69,3 +69,21 @@ add_test(NAME test_lab_presets COMMAND test_lab_presets)
 lablight_add_test_program(test_lab_figures test_lab_figures.cxx LabCheckerTexture.cxx)
 target_link_libraries(test_lab_figures PRIVATE glm::glm)
 lablight_add_backend_test(test_lab_figures)
+
+# The Python module from the build tree, on the two headless backends, DISPLAY unset.
+foreach(backend egl osmesa)
+  set(environment PYTHONPATH=${PROJECT_BINARY_DIR}/${LABLIGHT_PYTHON_DESTINATION}
+    LABLIGHT_TEST_BACKEND=${backend})
+  if(backend STREQUAL "osmesa")
+    list(APPEND environment LD_PRELOAD=libOSMesa.so.8)
+  endif()
+  add_test(NAME test_python.${backend}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(test_python.${backend} PROPERTIES
+    ENVIRONMENT "${environment}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()
+
+# cmake --install into a staging folder, examples/embed built and run against it (its own
+# CMake project, outside this build), and the staged Python module tested.
+add_test(NAME test_embed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_embed.sh ${PROJECT_SOURCE_DIR}
+  ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/embed ${Python3_EXECUTABLE} ${LABLIGHT_PYTHON_DESTINATION})

@@ -6,7 +6,7 @@ foreach(shader LabLightingDec LabLightingImpl)
   list(APPEND lablight_shader_sources ${source})
 endforeach()
 
-add_library(LabLight SHARED
+set(lablight_sources
   LabAttenuation.cxx
   LabBackend.cxx
   LabGlewWithoutGlx.cxx
@@ -31,12 +31,45 @@ add_library(LabLight SHARED
   vtkLabOBJImporter.cxx
   vtkLabOSMesaRenderWindow.cxx
   vtkLabPolyDataMapper.cxx
+  vtkLabShading.cxx
   ${lablight_shader_sources})
-add_library(LabLight::LabLight ALIAS LabLight)
-target_include_directories(LabLight PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_include_directories(LabLight PRIVATE ${OSMESA_INCLUDE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(LabLight
-  PUBLIC ${VTK_LIBRARIES} tinyobjloader::tinyobjloader
-  PRIVATE OpenGL::EGL X11::X11 ${CMAKE_DL_LIBS})
-set_target_properties(LabLight PROPERTIES OUTPUT_NAME lablight VERSION ${PROJECT_VERSION})
-vtk_module_autoinit(TARGETS LabLight MODULES ${VTK_LIBRARIES})
+# The VTK classes, wrapped for Python.
+set(lablight_classes_headers
+  vtkLabEGLRenderWindow.h
+  vtkLabHeadlessRenderWindow.h
+  vtkLabLight.h
+  vtkLabOBJImporter.h
+  vtkLabOSMesaRenderWindow.h
+  vtkLabPolyDataMapper.h
+  vtkLabShading.h)
+# Installed for C++ users: the lablight:: functions and what the class headers include.
+set(lablight_nowrap_headers
+  LabAttenuation.h
+  LabBackend.h
+  LabGlewWithoutGlx.h
+  LabLightRig.h
+  LabLights.h
+  LabObjDiagnostics.h
+  LabObjParse.h
+  LabOSMesa.h
+  LabShaderCode.h
+  LabShading.h
+  LabShadingModel.h)
+# The importer's and the mapper's insides, not installed.
+set(lablight_private_headers
+  LabMapCache.h
+  LabMappedFile.h
+  LabMtl.h
+  LabObjMesh.h
+  LabReadFile.h
+  LabTriangulate.h)
+
+vtk_module_add_module(LabLight::LabLight
+  SOURCES ${lablight_sources}
+  HEADERS ${lablight_classes_headers}
+  NOWRAP_HEADERS ${lablight_nowrap_headers}
+  PRIVATE_HEADERS ${lablight_private_headers})
+vtk_module_include(LabLight::LabLight PRIVATE ${OSMESA_INCLUDE_DIR})
+# tinyobjloader only reads MTL files inside the library: none of its headers is installed.
+vtk_module_link(LabLight::LabLight
+  PRIVATE OpenGL::EGL X11::X11 tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS})

@@ -12,6 +12,27 @@
 
 namespace lablight
 {
+namespace
+{
+// A plain polydata mapper, which the lab's mapper can stand in for; null for any other.
+vtkOpenGLPolyDataMapper* plainMapper(vtkMapper* mapper)
+{
+  // Subclasses (composite, glyph mappers) draw differently and are left as they are.
+  auto* plain = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
+  return plain && std::strcmp(plain->GetClassName(), "vtkOpenGLPolyDataMapper") == 0 ? plain
+                                                                                      : nullptr;
+}
+
+vtkSmartPointer<vtkLabPolyDataMapper> labReplacement(vtkOpenGLPolyDataMapper* plain, ShadingModel model)
+{
+  auto lab = vtkSmartPointer<vtkLabPolyDataMapper>::New();
+  // vtkPolyDataMapper's copy: vtkOpenGLPolyDataMapper's adds only deprecated shader code.
+  lab->vtkPolyDataMapper::ShallowCopy(plain);
+  lab->SetShadingModel(model);
+  return lab;
+}
+}
+
 int applyLabShading(vtkRenderer* renderer, ShadingModel model)
 {
   int others = 0;
@@ -27,9 +48,8 @@ int applyLabShading(vtkRenderer* renderer, ShadingModel model)
       lab->SetShadingModel(model);
       continue;
     }
-    // Subclasses (composite, glyph mappers) draw differently and are left as they are.
-    auto* plain = vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper());
-    if (!plain || std::strcmp(plain->GetClassName(), "vtkOpenGLPolyDataMapper") != 0)
+    auto* plain = plainMapper(actor->GetMapper());
+    if (!plain)
     {
       ++others;
       continue;
@@ -37,13 +57,25 @@ int applyLabShading(vtkRenderer* renderer, ShadingModel model)
     auto& lab = replacements[plain];
     if (!lab)
     {
-      lab = vtkSmartPointer<vtkLabPolyDataMapper>::New();
-      // vtkPolyDataMapper's copy: vtkOpenGLPolyDataMapper's adds only deprecated shader code.
-      lab->vtkPolyDataMapper::ShallowCopy(plain);
-      lab->SetShadingModel(model);
+      lab = labReplacement(plain, model);
     }
     actor->SetMapper(lab);
   }
   return others;
+}
+
+bool applyLabShading(vtkActor* actor, ShadingModel model)
+{
+  if (auto* lab = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
+  {
+    lab->SetShadingModel(model);
+    return true;
+  }
+  auto* plain = plainMapper(actor->GetMapper());
+  if (plain)
+  {
+    actor->SetMapper(labReplacement(plain, model));
+  }
+  return plain != nullptr;
 }
 }

@@ -1,9 +1,10 @@
-// Applying the lab's lighting to a whole scene in one call.
+// Applying the lab's lighting to a whole scene, or one actor, in one call.
 #ifndef LabShading_h
 #define LabShading_h
 
 #include "LabShadingModel.h"
 
+class vtkActor;
 class vtkRenderer;
 
 namespace lablight
@@ -12,6 +13,9 @@ namespace lablight
 /// mapper is replaced by a vtkLabPolyDataMapper with its input and settings, and lab mappers
 /// switch model. Returns how many actors kept another kind of mapper, unshaded by the lab.
 int applyLabShading(vtkRenderer* renderer, ShadingModel model = ShadingModel::BlinnPhong);
+
+/// The same for one actor. Returns false when its mapper is of another kind and was kept.
+bool applyLabShading(vtkActor* actor, ShadingModel model = ShadingModel::BlinnPhong);
 }
 
 #endif

@@ -3,9 +3,10 @@
 #ifndef vtkLabEGLRenderWindow_h
 #define vtkLabEGLRenderWindow_h
 
+#include "LabLightModule.h"
 #include "vtkLabHeadlessRenderWindow.h"
 
-class vtkLabEGLRenderWindow : public vtkLabHeadlessRenderWindow
+class LABLIGHT_EXPORT vtkLabEGLRenderWindow : public vtkLabHeadlessRenderWindow
 {
 public:
   static vtkLabEGLRenderWindow* New();

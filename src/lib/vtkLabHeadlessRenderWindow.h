@@ -4,11 +4,12 @@
 #ifndef vtkLabHeadlessRenderWindow_h
 #define vtkLabHeadlessRenderWindow_h
 
+#include "LabLightModule.h"
 #include <vtkGenericOpenGLRenderWindow.h>
 
 #include <string>
 
-class vtkLabHeadlessRenderWindow : public vtkGenericOpenGLRenderWindow
+class LABLIGHT_EXPORT vtkLabHeadlessRenderWindow : public vtkGenericOpenGLRenderWindow
 {
 public:
   vtkTypeMacro(vtkLabHeadlessRenderWindow, vtkGenericOpenGLRenderWindow);

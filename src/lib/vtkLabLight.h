@@ -12,9 +12,10 @@
 #ifndef vtkLabLight_h
 #define vtkLabLight_h
 
+#include "LabLightModule.h"
 #include <vtkLight.h>
 
-class vtkLabLight : public vtkLight
+class LABLIGHT_EXPORT vtkLabLight : public vtkLight
 {
 public:
   static vtkLabLight* New();

@@ -20,6 +20,7 @@
 #ifndef vtkLabOBJImporter_h
 #define vtkLabOBJImporter_h
 
+#include "LabLightModule.h"
 #include "LabObjParse.h"
 
 #include <vtkImporter.h>
@@ -30,7 +31,7 @@
 
 class vtkActor;
 
-class vtkLabOBJImporter : public vtkImporter
+class LABLIGHT_EXPORT vtkLabOBJImporter : public vtkImporter
 {
 public:
   static vtkLabOBJImporter* New();

@@ -4,11 +4,12 @@
 #ifndef vtkLabOSMesaRenderWindow_h
 #define vtkLabOSMesaRenderWindow_h
 
+#include "LabLightModule.h"
 #include "vtkLabHeadlessRenderWindow.h"
 
 #include <vector>
 
-class vtkLabOSMesaRenderWindow : public vtkLabHeadlessRenderWindow
+class LABLIGHT_EXPORT vtkLabOSMesaRenderWindow : public vtkLabHeadlessRenderWindow
 {
 public:
   static vtkLabOSMesaRenderWindow* New();

@@ -12,6 +12,7 @@
 #ifndef vtkLabPolyDataMapper_h
 #define vtkLabPolyDataMapper_h
 
+#include "LabLightModule.h"
 #include "LabLightRig.h"
 #include "LabShaderCode.h"
 #include "LabShadingModel.h"
@@ -20,7 +21,7 @@
 
 #include <map>
 
-class vtkLabPolyDataMapper : public vtkOpenGLPolyDataMapper
+class LABLIGHT_EXPORT vtkLabPolyDataMapper : public vtkOpenGLPolyDataMapper
 {
 public:
   static vtkLabPolyDataMapper* New();

@@ -1,0 +1,26 @@
+#include "vtkLabShading.h"
+
+#include "LabShading.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(vtkLabShading);
+
+namespace
+{
+lablight::ShadingModel modelOf(int model)
+{
+  return model == vtkLabShading::Phong ? lablight::ShadingModel::Phong
+                                       : lablight::ShadingModel::BlinnPhong;
+}
+}
+
+int vtkLabShading::Apply(vtkRenderer* renderer, int model)
+{
+  return lablight::applyLabShading(renderer, modelOf(model));
+}
+
+bool vtkLabShading::ApplyToActor(vtkActor* actor, int model)
+{
+  return lablight::applyLabShading(actor, modelOf(model));
+}

@@ -1,0 +1,40 @@
+// vtkLabShading: lablight::applyLabShading (LabShading.h) for the wrapped languages, with
+// the shading model as a plain number.
+#ifndef vtkLabShading_h
+#define vtkLabShading_h
+
+#include "LabLightModule.h"
+
+#include <vtkObject.h>
+
+class vtkActor;
+class vtkRenderer;
+
+class LABLIGHT_EXPORT vtkLabShading : public vtkObject
+{
+public:
+  static vtkLabShading* New();
+  vtkTypeMacro(vtkLabShading, vtkObject);
+
+  enum Model
+  {
+    BlinnPhong = 0,
+    Phong = 1
+  };
+
+  /// Gives every actor of the renderer the lab's lighting with `model` (BlinnPhong or
+  /// Phong). Returns how many actors kept another kind of mapper, unshaded by the lab.
+  static int Apply(vtkRenderer* renderer, int model = BlinnPhong);
+  /// The same for one actor. Returns false when its mapper is of another kind and was kept.
+  static bool ApplyToActor(vtkActor* actor, int model = BlinnPhong);
+
+protected:
+  vtkLabShading() = default;
+  ~vtkLabShading() override = default;
+
+private:
+  vtkLabShading(const vtkLabShading&) = delete;
+  void operator=(const vtkLabShading&) = delete;
+};
+
+#endif

@@ -1,0 +1,225 @@
+"""The lablight Python module: an OBJ imported and rendered with the lab shading, and the
+known quad of test_lab_lighting.cxx checked pixel by pixel against the lighting contract.
+
+Run by ctest with the Python of python3-vtk9, PYTHONPATH at the build tree's (or a staged
+install's) lablight package, LABLIGHT_TEST_BACKEND egl or osmesa, and an output folder.
+"""
+import math
+import os
+import sys
+import unittest
+
+import lablight  # first: its glxewInit must be bound before VTK's OpenGL module loads GLEW
+from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkWindowToImageFilter
+
+SIZE = 200
+VIEW_ANGLE = 30.0  # degrees, vertical
+EYE_Z = 5.0
+# As test_lab_lighting.cxx: 8-bit rounding and GPU float arithmetic stay well under 2/255.
+TOLERANCE = 2.0
+SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+OUTPUT_DIR = sys.argv.pop(1) if len(sys.argv) > 1 else "."
+
+
+def start_window():
+    backend = os.environ.get("LABLIGHT_TEST_BACKEND", "egl")
+    window = lablight.vtkLabOSMesaRenderWindow() if backend == "osmesa" else lablight.vtkLabEGLRenderWindow()
+    window.SetSize(SIZE, SIZE)
+    window.Initialize()
+    if window.GetStartError():
+        raise RuntimeError(backend + " did not start: " + window.GetStartError())
+    return window
+
+
+def grab(window):
+    """The rendered pixels, as a function of (x, y) with row 0 at the top."""
+    window.Render()
+    pixels = vtkWindowToImageFilter()
+    pixels.SetInput(window)
+    pixels.SetInputBufferTypeToRGB()
+    pixels.ReadFrontBufferOff()
+    pixels.Update()
+    image = pixels.GetOutput()
+    scalars = image.GetPointData().GetScalars()
+    width, height, _ = image.GetDimensions()
+    return image, lambda x, y: scalars.GetTuple3((height - 1 - y) * width + x)
+
+
+def directional(direction, colour=(1, 1, 1), ambient=0.2, specular=0.5):
+    light = lablight.vtkLabLight()
+    light.SetColor(*colour)
+    light.SetAmbientStrength(ambient)
+    light.SetSpecularStrength(specular)
+    light.SetLightTypeToSceneLight()
+    light.SetPositional(False)
+    light.SetPosition(*(-c for c in direction))  # vtkLight travels from Position to FocalPoint
+    light.SetFocalPoint(0, 0, 0)
+    return light
+
+
+def point(position, attenuation, colour=(1, 1, 1), ambient=0.2, specular=0.5):
+    light = directional((0, 0, -1), colour, ambient, specular)
+    light.SetPositional(True)
+    light.SetConeAngle(180)  # >= 90: shines in all directions
+    light.SetPosition(*position)
+    light.SetAttenuationValues(*attenuation)
+    return light
+
+
+# The contract of shared/lab8-lighting.md in eye space, a twin of tests/LabLightingReference.cxx.
+def sub(a, b):
+    return [x - y for x, y in zip(a, b)]
+
+
+def dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def normalize(a):
+    length = math.sqrt(dot(a, a))
+    return [x / length for x in a]
+
+
+def shade(p, n, kd, ks, ns, lights, phong):
+    """lights: (L or None for a point light, eye-space Q, (Kc, Kl, Kq), C, a, s)."""
+    v = normalize([-x for x in p])
+    shininess = min(max(ns, 1.0), 1000.0)
+    colour = [0.0, 0.0, 0.0]
+    for direction, q, (kc, kl, kq), c, a, s in lights:
+        if direction is not None:
+            l, att = normalize([-x for x in direction]), 1.0
+        else:
+            to_light = sub(q, p)
+            d = math.sqrt(dot(to_light, to_light))
+            l, att = normalize(to_light), 1.0 / (kc + kl * d + kq * d * d)
+        if phong:
+            r = sub([2 * dot(n, l) * x for x in n], l)  # reflect(-L, N)
+            k = max(dot(r, v), 0.0) ** shininess
+        else:
+            k = max(dot(n, normalize([x + y for x, y in zip(l, v)])), 0.0) ** shininess
+        diffuse = a + max(dot(n, l), 0.0)
+        for i in range(3):
+            colour[i] += att * c[i] * (diffuse * kd[i] + s * k * ks[i])
+    return [min(x, 1.0) for x in colour]
+
+
+class KnownQuad(unittest.TestCase):
+    """The quad z = 0, x and y in [-1, 1], seen from (0, 0, 5): eye space is world - (0, 0, 5)."""
+
+    def render(self, kd, ns, lights, model):
+        plane = vtkPlaneSource()
+        plane.SetOrigin(-1, -1, 0)
+        plane.SetPoint1(1, -1, 0)
+        plane.SetPoint2(-1, 1, 0)
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputConnection(plane.GetOutputPort())
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        prop = actor.GetProperty()
+        prop.SetDiffuseColor(*kd)
+        prop.SetDiffuse(1.0)
+        prop.SetSpecularColor(1, 1, 1)
+        prop.SetSpecular(1.0)
+        prop.SetSpecularPower(ns)
+        renderer = vtkRenderer()
+        renderer.SetBackground(0, 0, 0)
+        renderer.AddActor(actor)
+        for light in lights:
+            renderer.AddLight(light)
+        camera = renderer.GetActiveCamera()
+        camera.SetPosition(0, 0, EYE_Z)
+        camera.SetFocalPoint(0, 0, 0)
+        camera.SetViewUp(0, 1, 0)
+        camera.SetViewAngle(VIEW_ANGLE)
+        camera.SetClippingRange(0.5, 20.0)
+        # The one-call way: the plain mapper becomes a vtkLabPolyDataMapper.
+        self.assertEqual(lablight.vtkLabShading.Apply(renderer, model), 0)
+        self.assertIsInstance(actor.GetMapper(), lablight.vtkLabPolyDataMapper)
+        window = start_window()
+        window.AddRenderer(renderer)
+        return grab(window)[1]
+
+    def expect_matches_contract(self, kd, ns, lights, model=lablight.vtkLabShading.BlinnPhong):
+        pixel = self.render(kd, ns, [light for light, _ in lights], model)
+        eye_lights = [spec for _, spec in lights]
+        t = math.tan(math.radians(VIEW_ANGLE) / 2)
+        sampled, wrong, worst, first_wrong = 0, 0, 0.0, ""
+        for y in range(2, SIZE, 6):
+            for x in range(2, SIZE, 6):
+                ray = [(2 * (x + 0.5) / SIZE - 1) * t, (1 - 2 * (y + 0.5) / SIZE) * t, -1.0]
+                p = [EYE_Z * c for c in ray]  # where the ray meets z_eye = -5
+                if abs(p[0]) > 0.95 or abs(p[1]) > 0.95:
+                    continue
+                expected = [255 * c for c in shade(p, [0, 0, 1], kd, (1, 1, 1), ns, eye_lights,
+                                                   model == lablight.vtkLabShading.Phong)]
+                got = pixel(x, y)
+                error = max(abs(g - e) for g, e in zip(got, expected))
+                worst = max(worst, error)
+                sampled += 1
+                if error > TOLERANCE:
+                    wrong += 1
+                    first_wrong = first_wrong or "pixel (%d, %d): got %s, expected %s" % (x, y, got, expected)
+        self.assertGreaterEqual(sampled, 200, "too few interior pixels sampled")
+        self.assertEqual(wrong, 0, "%d of %d pixels differ by more than %g/255 (worst %g); first %s"
+                         % (wrong, sampled, TOLERANCE, worst, first_wrong))
+
+    @staticmethod
+    def lit_directional(direction, colour=(1, 1, 1), ambient=0.2, specular=0.5):
+        return directional(direction, colour, ambient, specular), \
+            (direction, None, (1, 0, 0), colour, ambient, specular)
+
+    @staticmethod
+    def lit_point(position, attenuation, colour=(1, 1, 1), ambient=0.2, specular=0.5):
+        eye = (position[0], position[1], position[2] - EYE_Z)
+        return point(position, attenuation, colour, ambient, specular), \
+            (None, eye, attenuation, colour, ambient, specular)
+
+    def test_directional_light(self):
+        self.expect_matches_contract((1.0, 0.5, 0.2), 32, [self.lit_directional((-0.3, -0.4, -1.0))])
+
+    def test_point_light_with_the_labs_own_coefficients(self):
+        self.expect_matches_contract((1, 1, 1), 32, [self.lit_point((-0.5, 0.5, 1.0), (1.0, 0.0045, 0.0075))])
+
+    def directional_and_two_point_lights(self):
+        return [self.lit_directional((0.0, -1.0, -0.5), (0.3, 0.3, 0.35), 0.1, 0.3),
+                self.lit_point((-1.0, 0.0, 1.5), (1.0, 0.35, 0.44), (1.0, 0.3, 0.2)),  # Ogre range 13
+                self.lit_point((1.0, 0.5, 1.5), (1.0, 0.22, 0.20), (0.2, 0.5, 1.0), 0.05, 1.0)]  # 20
+
+    def test_directional_and_two_point_lights(self):
+        self.expect_matches_contract((0.8, 0.8, 0.8), 64, self.directional_and_two_point_lights())
+
+    def test_directional_and_two_point_lights_phong(self):
+        self.expect_matches_contract((0.8, 0.8, 0.8), 64, self.directional_and_two_point_lights(),
+                                     lablight.vtkLabShading.Phong)
+
+
+class ImportedObj(unittest.TestCase):
+    def test_crate_renders_with_the_lab_shading(self):
+        renderer = vtkRenderer()
+        window = start_window()
+        window.AddRenderer(renderer)
+        importer = lablight.vtkLabOBJImporter()
+        importer.SetFileName(os.path.join(SOURCE_DIR, "data/models/crate.obj"))
+        importer.SetRenderWindow(window)
+        importer.Update()
+        self.assertEqual(importer.GetErrorMessage(), "")
+        self.assertGreater(renderer.GetActors().GetNumberOfItems(), 0)
+        renderer.AddLight(directional((-0.4, -0.6, -1.0)))
+        renderer.AddLight(point((1.5, 1.5, 2.0), (1.0, 0.22, 0.20), (1.0, 0.8, 0.6)))
+        self.assertEqual(lablight.vtkLabShading.Apply(renderer), 0)
+        renderer.ResetCamera()
+        renderer.GetActiveCamera().Azimuth(30)
+        renderer.GetActiveCamera().Elevation(20)
+        image, pixel = grab(window)
+        writer = vtkPNGWriter()
+        writer.SetFileName(os.path.join(OUTPUT_DIR, "test_python_crate.png"))
+        writer.SetInputData(image)
+        writer.Write()
+        lit = sum(1 for y in range(0, SIZE, 4) for x in range(0, SIZE, 4) if max(pixel(x, y)) > 20)
+        self.assertGreater(lit, 200, "the crate covers too few pixels")
+
+
+if __name__ == "__main__":
+    unittest.main()
