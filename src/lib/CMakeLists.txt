@@ -18,7 +18,9 @@ add_library(LabLight SHARED
   LabMtl.cxx
   LabObjDiagnostics.cxx
   LabObjMesh.cxx
+  LabObjCount.cxx
   LabObjParse.cxx
+  LabObjPiece.cxx
   LabOSMesaProcAddress.cxx
   LabReadFile.cxx
   LabShaderCode.cxx

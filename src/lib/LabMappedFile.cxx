@@ -48,13 +48,14 @@ std::string MappedFile::open(const std::filesystem::path& file)
   return this->Data || size == 0 ? std::string() : "cannot be mapped into memory";
 }
 
-void MappedFile::release(const char* end) const
+void MappedFile::release(const char* begin, const char* end) const
 {
-  const long page = sysconf(_SC_PAGESIZE);
-  const size_t length = static_cast<size_t>(end - this->Data) / page * page;
-  if (length > 0)
+  const auto page = static_cast<size_t>(sysconf(_SC_PAGESIZE));
+  const size_t first = (static_cast<size_t>(begin - this->Data) + page - 1) / page * page;
+  const size_t last = static_cast<size_t>(end - this->Data) / page * page;
+  if (last > first)
   {
-    madvise(this->Data, length, MADV_DONTNEED);
+    madvise(this->Data + first, last - first, MADV_DONTNEED);
   }
 }
 }

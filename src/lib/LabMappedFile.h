@@ -20,8 +20,8 @@ public:
   /// Maps `file`; returns why it could not ("does not exist", ...), or empty.
   std::string open(const std::filesystem::path& file);
   std::string_view text() const { return { this->Data, this->Size }; }
-  /// Drops the pages before `end` from memory (they are read again if touched).
-  void release(const char* end) const;
+  /// Drops the whole pages within [begin, end) from memory (read again if touched).
+  void release(const char* begin, const char* end) const;
 
 private:
   char* Data = nullptr;

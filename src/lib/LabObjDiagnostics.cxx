@@ -51,6 +51,22 @@ void Diagnostics::absorb(const Diagnostics& other)
   this->Details.insert(this->Details.end(), other.Details.begin(), other.Details.end());
 }
 
+void Diagnostics::append(const Diagnostics& later)
+{
+  for (const std::string& line : later.Warnings)
+  {
+    this->Warnings.size() < maximumKept ? this->Warnings.push_back(line) : void(++this->LeftOut);
+  }
+  this->LeftOut += later.LeftOut;
+  for (const std::string& line : later.Details)
+  {
+    if (this->Details.size() < maximumKept)
+    {
+      this->Details.push_back(line);
+    }
+  }
+}
+
 std::vector<std::string> Diagnostics::warnings() const
 {
   std::vector<std::string> all = this->Warnings;

@@ -13,6 +13,7 @@ class Diagnostics
 public:
   /// `file` is how lines name the file (its name without the folder).
   void setFile(std::string file) { this->File = std::move(file); }
+  const std::string& file() const { return this->File; }
 
   /// line 0: the message is about the whole file.
   void error(long line, const std::string& what);
@@ -21,6 +22,8 @@ public:
 
   /// Adds another file's warnings and details, as they are.
   void absorb(const Diagnostics& other);
+  /// Adds what a later part of the same file found, as if reported here.
+  void append(const Diagnostics& later);
 
   bool failed() const { return !this->Error.empty(); }
   const std::string& errorLine() const { return this->Error; }

@@ -3,6 +3,7 @@
 #ifndef LabObjParse_h
 #define LabObjParse_h
 
+#include "LabBuffer.h"
 #include "LabObjDiagnostics.h"
 
 #include <cstdint>
@@ -53,14 +54,14 @@ struct Mtllib
 
 struct ObjData
 {
-  std::vector<float> positions;      // x y z
+  Buffer<float> positions;           // x y z
   std::vector<float> colours;        // r g b per position; empty when the file has none
-  std::vector<float> texcoords;      // u v
-  std::vector<float> normals;        // x y z
+  Buffer<float> texcoords;           // u v
+  Buffer<float> normals;             // x y z
   std::vector<std::uint8_t> badPositions; // 1 where `v` was unusable; empty when none was
-  std::vector<Corner> corners;
-  std::vector<std::uint32_t> elementEnd; // element i's corners end here
-  std::vector<ElementKind> elementKind;
+  Buffer<Corner> corners;
+  Buffer<std::uint32_t> elementEnd; // element i's corners end here
+  Buffer<ElementKind> elementKind;
   std::vector<Run> runs;
   std::vector<std::string> materialNames; // as used by `usemtl`; 0 is "" (none given)
   std::vector<long> materialLines;        // where each name was first used
@@ -72,10 +73,12 @@ struct ObjData
   std::size_t numberOfPositions() const { return this->positions.size() / 3; }
 };
 
-/// Parses OBJ text; problems go to `diagnostics` (an error when the text cannot be OBJ).
-/// `parsed`, when given, is called now and then with where the parse has got to.
-ObjData parseObj(std::string_view text, Diagnostics& diagnostics,
-  const std::function<void(const char*)>& parsed = nullptr);
+/// Called with a stretch of text [begin, end) that the parse has finished reading.
+using TextDone = std::function<void(const char* begin, const char* end)>;
+
+/// Parses OBJ text, its pieces on all cores; problems go to `diagnostics` (an error when
+/// the text cannot be OBJ), as a parse line by line would give them.
+ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const TextDone& done = nullptr);
 }
 
 #endif

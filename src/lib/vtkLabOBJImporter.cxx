@@ -167,7 +167,7 @@ int vtkLabOBJImporter::ImportBegin()
       report.error(0, why);
       return finish();
     }
-    data = parseObj(file.text(), report, [&file](const char* end) { file.release(end); });
+    data = parseObj(file.text(), report, [&file](const char* begin, const char* end) { file.release(begin, end); });
   }
   if (report.failed())
   {

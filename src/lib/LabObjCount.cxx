@@ -1,0 +1,94 @@
+#include "LabObjCount.h"
+
+#include "LabObjLineReader.h"
+
+#include <cstring>
+
+namespace lablight::obj
+{
+Counts& Counts::operator+=(const Counts& other)
+{
+  this->positions += other.positions;
+  this->texcoords += other.texcoords;
+  this->normals += other.normals;
+  this->elements += other.elements;
+  this->corners += other.corners;
+  this->lines += other.lines;
+  return *this;
+}
+
+void CutState::update(const CutState& later)
+{
+  this->material = later.material ? later.material : this->material;
+  this->object = later.object ? later.object : this->object;
+  this->group = later.group ? later.group : this->group;
+  this->smoothing = later.smoothing ? later.smoothing : this->smoothing;
+}
+
+PieceCount count(std::string_view piece, const TextDone& done)
+{
+  PieceCount result;
+  Counts& counts = result.counts;
+  const char* at = piece.data();
+  const char* end = at + piece.size();
+  const char* released = at;
+  while (at < end)
+  {
+    const char* lineEnd = static_cast<const char*>(std::memchr(at, '\n', static_cast<size_t>(end - at)));
+    lineEnd = lineEnd ? lineEnd : end;
+    ++counts.lines;
+    if (std::memchr(at, '\0', static_cast<size_t>(lineEnd - at)))
+    {
+      result.nulLine = counts.lines;
+      return result;
+    }
+    // The keyword read as the parser reads it, so that the counts match its own.
+    LineReader in(at, lineEnd);
+    const std::string_view keyword = in.word();
+    if (keyword == "v")
+    {
+      ++counts.positions;
+    }
+    else if (keyword == "vt")
+    {
+      ++counts.texcoords;
+    }
+    else if (keyword == "vn")
+    {
+      ++counts.normals;
+    }
+    else if (keyword == "f" || keyword == "l" || keyword == "p")
+    {
+      ++counts.elements;
+      while (!in.atEnd())
+      {
+        in.word();
+        ++counts.corners;
+      }
+    }
+    else if (keyword == "usemtl")
+    {
+      result.state.material = in.rest();
+    }
+    else if (keyword == "o")
+    {
+      result.state.object = in.rest();
+    }
+    else if (keyword == "g")
+    {
+      result.state.group = in.rest();
+    }
+    else if (keyword == "s")
+    {
+      result.state.smoothing = in.word();
+    }
+    at = lineEnd + 1;
+    if (done && at - released > releaseEvery)
+    {
+      done(released, at);
+      released = at;
+    }
+  }
+  return result;
+}
+}

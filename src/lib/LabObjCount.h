@@ -1,0 +1,52 @@
+// The first pass over a piece of OBJ text: how many of each it holds, so that every
+// array is allocated once, at its size (growing them was a third of the import time),
+// and the state its last lines leave for the next piece.
+#ifndef LabObjCount_h
+#define LabObjCount_h
+
+#include "LabObjParse.h"
+
+#include <cstddef>
+#include <optional>
+#include <string_view>
+
+namespace lablight::obj
+{
+/// Bytes of text between calls to a TextDone.
+constexpr std::ptrdiff_t releaseEvery = 8 << 20;
+
+struct Counts
+{
+  size_t positions = 0; // exact: every `v`, `vt`, `vn` line keeps its slot
+  size_t texcoords = 0;
+  size_t normals = 0;
+  size_t elements = 0;  // at most: skipped elements take none
+  size_t corners = 0;
+  long lines = 0;
+
+  Counts& operator+=(const Counts& other);
+};
+
+/// The last `usemtl`, `o`, `g` and `s` arguments of the text before a piece.
+struct CutState
+{
+  std::optional<std::string_view> material;
+  std::optional<std::string_view> object;
+  std::optional<std::string_view> group;
+  std::optional<std::string_view> smoothing;
+
+  /// `later`'s values where it has them.
+  void update(const CutState& later);
+};
+
+struct PieceCount
+{
+  Counts counts;
+  CutState state;
+  long nulLine = 0; // the piece's line (1-based) with a NUL byte; 0 when none
+};
+
+PieceCount count(std::string_view piece, const TextDone& done);
+}
+
+#endif
