@@ -11,7 +11,10 @@
 #include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <limits>
 
 namespace lablight::obj
@@ -390,9 +393,28 @@ private:
 };
 }
 
-vtkSmartPointer<vtkPolyData> buildMesh(const ObjData& data, std::int32_t material)
+std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data)
 {
-  return MeshBuilder(data).build(material);
+  std::vector<vtkSmartPointer<vtkPolyData>> meshes(data.materialNames.size());
+  std::atomic<size_t> next{ 0 };
+  const auto work = [&]() {
+    for (size_t m = next++; m < meshes.size(); m = next++)
+    {
+      meshes[m] = MeshBuilder(data).build(static_cast<std::int32_t>(m));
+    }
+  };
+  const size_t helpers = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), meshes.size()) - 1;
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < helpers; ++t)
+  {
+    threads.emplace_back(work);
+  }
+  work();
+  for (std::thread& thread : threads)
+  {
+    thread.join();
+  }
+  return meshes;
 }
 
 vtkSmartPointer<vtkPolyData> buildPointCloud(const ObjData& data)

@@ -7,6 +7,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include <vector>
+
 class vtkPolyData;
 
 namespace lablight::obj
@@ -17,9 +19,10 @@ constexpr const char* texcoordArrayName = "TextureCoordinates";
 constexpr const char* colourArrayName = "VertexColors";
 constexpr const char* partArrayName = "PartId";
 
-/// The mesh of `material`, or null when no element uses it. Normals come from the
-/// file, or are computed per smoothing group (flat where the group is 0).
-vtkSmartPointer<vtkPolyData> buildMesh(const ObjData& data, std::int32_t material);
+/// The mesh of each material, in order, or null where no element uses it; built on all
+/// cores. Normals come from the file, or are computed per smoothing group (flat where
+/// the group is 0).
+std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data);
 
 /// When the file has vertices but no elements: all of them as vertex cells.
 vtkSmartPointer<vtkPolyData> buildPointCloud(const ObjData& data);

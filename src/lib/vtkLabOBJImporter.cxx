@@ -201,9 +201,10 @@ int vtkLabOBJImporter::ImportBegin()
   }
 
   ActorMaker maker(report, this->TexturePath);
-  for (size_t m = 0; m < data.materialNames.size(); ++m)
+  const std::vector<vtkSmartPointer<vtkPolyData>> meshes = buildMeshes(data);
+  for (size_t m = 0; m < meshes.size(); ++m)
   {
-    vtkSmartPointer<vtkPolyData> mesh = buildMesh(data, static_cast<std::int32_t>(m));
+    vtkPolyData* mesh = meshes[m];
     if (!mesh)
     {
       continue;
