@@ -77,6 +77,7 @@ add_test(NAME test_lablight_app COMMAND test_lablight_app)
 # Every scene in data/scenes renders headless and matches its baseline (lablight --reference;
 # a missing baseline is written there and the test fails until it is looked at and kept).
 file(GLOB lablight_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenes/*.json)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/tests/out/scenes)
 foreach(scene ${lablight_scenes})
   get_filename_component(name ${scene} NAME_WE)
   add_test(NAME scene.${name} COMMAND lablight ${scene} --backend egl --resolution 640,360

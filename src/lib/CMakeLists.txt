@@ -18,7 +18,9 @@ set(lablight_sources
   LabMtl.cxx
   LabObjDiagnostics.cxx
   LabObjMesh.cxx
+  LabObjCount.cxx
   LabObjParse.cxx
+  LabObjPiece.cxx
   LabOSMesaProcAddress.cxx
   LabReadFile.cxx
   LabShaderCode.cxx

@@ -167,7 +167,7 @@ int vtkLabOBJImporter::ImportBegin()
       report.error(0, why);
       return finish();
     }
-    data = parseObj(file.text(), report, [&file](const char* end) { file.release(end); });
+    data = parseObj(file.text(), report, [&file](const char* begin, const char* end) { file.release(begin, end); });
   }
   if (report.failed())
   {
@@ -201,9 +201,10 @@ int vtkLabOBJImporter::ImportBegin()
   }
 
   ActorMaker maker(report, this->TexturePath);
-  for (size_t m = 0; m < data.materialNames.size(); ++m)
+  const std::vector<vtkSmartPointer<vtkPolyData>> meshes = buildMeshes(data);
+  for (size_t m = 0; m < meshes.size(); ++m)
   {
-    vtkSmartPointer<vtkPolyData> mesh = buildMesh(data, static_cast<std::int32_t>(m));
+    vtkPolyData* mesh = meshes[m];
     if (!mesh)
     {
       continue;
