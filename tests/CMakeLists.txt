@@ -109,3 +109,8 @@ endforeach()
 # CMake project, outside this build), and the staged Python module tested.
 add_test(NAME test_embed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_embed.sh ${PROJECT_SOURCE_DIR}
   ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/embed ${Python3_EXECUTABLE} ${LABLIGHT_PYTHON_DESTINATION})
+
+lablight_add_test_program(test_scene_builder test_scene_builder.cxx)
+target_link_libraries(test_scene_builder PRIVATE LabLightApp)
+add_test(NAME test_scene_builder COMMAND test_scene_builder)
+set_tests_properties(test_scene_builder PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")

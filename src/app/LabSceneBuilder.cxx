@@ -102,11 +102,77 @@ double distance(const Vec3& a, const Vec3& b)
   return std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
 }
 
+// The copies placed so far, filed in cubes of min_distance, so that a new one is checked
+// against its neighbours only and a large count stays fast.
+class Spacing
+{
+public:
+  explicit Spacing(double minimum)
+    : Minimum(minimum)
+  {
+  }
+
+  bool roomFor(const Vec3& position) const
+  {
+    if (this->Minimum <= 0)
+    {
+      return true;
+    }
+    const Cell centre = this->cellOf(position);
+    for (long long dx = -1; dx <= 1; ++dx)
+    {
+      for (long long dy = -1; dy <= 1; ++dy)
+      {
+        for (long long dz = -1; dz <= 1; ++dz)
+        {
+          auto found = this->Cells.find({ centre[0] + dx, centre[1] + dy, centre[2] + dz });
+          if (found == this->Cells.end())
+          {
+            continue;
+          }
+          for (const Vec3& other : found->second)
+          {
+            if (distance(position, other) < this->Minimum)
+            {
+              return false;
+            }
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  void add(const Vec3& position)
+  {
+    if (this->Minimum > 0)
+    {
+      this->Cells[this->cellOf(position)].push_back(position);
+    }
+  }
+
+private:
+  using Cell = std::array<long long, 3>;
+
+  Cell cellOf(const Vec3& position) const
+  {
+    Cell cell;
+    for (int k = 0; k < 3; ++k)
+    {
+      cell[k] = static_cast<long long>(std::floor(std::clamp(position[k] / this->Minimum, -1e15, 1e15)));
+    }
+    return cell;
+  }
+
+  double Minimum;
+  std::map<Cell, std::vector<Vec3>> Cells;
+};
+
 void scatter(const ScatterSpec& spec, Models& models)
 {
   constexpr int tries = 200; // draws per copy before it stands wherever the last one fell
   std::mt19937 random(spec.seed);
-  std::vector<Vec3> placed;
+  Spacing spacing(spec.minDistance);
   for (int i = 0; i < spec.count; ++i)
   {
     Vec3 position;
@@ -116,14 +182,12 @@ void scatter(const ScatterSpec& spec, Models& models)
       {
         position[k] = spec.min[k] + unit(random) * (spec.max[k] - spec.min[k]);
       }
-      const bool roomy = std::all_of(placed.begin(), placed.end(),
-        [&](const Vec3& other) { return distance(position, other) >= spec.minDistance; });
-      if (roomy)
+      if (spacing.roomFor(position))
       {
         break;
       }
     }
-    placed.push_back(position);
+    spacing.add(position);
     const double yaw = unit(random) * 360.0;
     const Vec3 rotation{ 0, spec.randomYaw ? yaw : 0.0, 0 };
     models.place(spec.model, placement(position, rotation, { spec.scale, spec.scale, spec.scale }));

@@ -1,0 +1,121 @@
+// Building a scene in VTK: scatter is deterministic, keeps its distance and shares one
+// geometry; point lights get markers; lights come out as the lab's vtkLights.
+#include "LabSceneBuilder.h"
+#include "LabTestSupport.h"
+#include "vtkLabLight.h"
+
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+namespace
+{
+struct Built
+{
+  vtkSmartPointer<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  lablight::BuiltScene scene;
+  std::vector<lablight::Vec3> positions; // of the actors with a placement, in order
+  std::set<vtkMapper*> mappers;
+};
+
+std::unique_ptr<Built> build(const lablight::Scene& scene)
+{
+  auto built = std::make_unique<Built>();
+  built->window = labtest::startWindow(64, 64);
+  built->window->AddRenderer(built->renderer);
+  built->scene = lablight::buildScene(scene, built->renderer, { false, false });
+  vtkActorCollection* actors = built->renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    if (vtkMatrix4x4* m = actor->GetUserMatrix())
+    {
+      built->positions.push_back({ m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3) });
+      built->mappers.insert(actor->GetMapper());
+    }
+  }
+  return built;
+}
+
+lablight::Scene scattered(unsigned seed, double minDistance)
+{
+  lablight::Scene scene;
+  lablight::ScatterSpec spec;
+  spec.model = labtest::sourcePath("data/models/crate.obj");
+  spec.count = 60;
+  spec.seed = seed;
+  spec.min = { -10, 0, -10 };
+  spec.max = { 10, 0, 10 };
+  spec.minDistance = minDistance;
+  scene.scatters.push_back(spec);
+  scene.lights.emplace();
+  lablight::LightSpec lamp;
+  lamp.type = lablight::LightSpec::Type::Point;
+  lamp.position = { 1, 2, 3 };
+  lamp.range = 50;
+  scene.lights->push_back(lamp);
+  scene.lights->push_back(lablight::LightSpec{});
+  return scene;
+}
+}
+
+TEST(SceneBuilder, ScatterIsDeterministicKeepsItsDistanceAndSharesOneGeometry)
+{
+  const auto first = build(scattered(7, 1.5));
+  const auto again = build(scattered(7, 1.5));
+  const auto other = build(scattered(8, 1.5));
+  ASSERT_EQ(first->positions.size(), 60u);
+  EXPECT_EQ(first->positions, again->positions);
+  EXPECT_NE(first->positions, other->positions);
+  EXPECT_EQ(first->mappers.size(), 1u) << "all copies share one mapper and geometry";
+  for (size_t i = 0; i < first->positions.size(); ++i)
+  {
+    const lablight::Vec3& p = first->positions[i];
+    EXPECT_TRUE(p[0] >= -10 && p[0] <= 10 && p[1] == 0 && p[2] >= -10 && p[2] <= 10);
+    for (size_t j = 0; j < i; ++j)
+    {
+      const lablight::Vec3& q = first->positions[j];
+      EXPECT_GE(std::hypot(p[0] - q[0], p[2] - q[2]), 1.5) << i << " and " << j;
+    }
+  }
+  const auto crowded = build(scattered(7, 0));
+  double closest = 1e9;
+  for (size_t i = 0; i < crowded->positions.size(); ++i)
+  {
+    for (size_t j = 0; j < i; ++j)
+    {
+      const auto& p = crowded->positions[i];
+      const auto& q = crowded->positions[j];
+      closest = std::min(closest, std::hypot(p[0] - q[0], p[2] - q[2]));
+    }
+  }
+  EXPECT_LT(closest, 1.5) << "without min_distance, sixty copies in the box come closer";
+}
+
+TEST(SceneBuilder, LightsAndMarkers)
+{
+  const auto built = build(scattered(1, 0));
+  ASSERT_EQ(built->scene.lights.size(), 2u);
+  vtkLight* lamp = built->scene.lights[0];
+  EXPECT_TRUE(lamp->GetPositional());
+  EXPECT_GE(lamp->GetConeAngle(), 90);
+  double k[3];
+  lamp->GetAttenuationValues(k);
+  EXPECT_DOUBLE_EQ(k[1], 0.09) << "range 50 is the Ogre row 1, 0.09, 0.032";
+  EXPECT_DOUBLE_EQ(k[2], 0.032);
+  EXPECT_DOUBLE_EQ(vtkLabLight::AmbientStrengthOf(lamp), 0.2);
+  ASSERT_TRUE(built->scene.markers[0]);
+  EXPECT_DOUBLE_EQ(built->scene.markers[0]->GetPosition()[2], 3);
+  EXPECT_FALSE(built->scene.markers[1]) << "a directional light has no marker";
+  EXPECT_FALSE(built->scene.lights[1]->GetPositional());
+}
