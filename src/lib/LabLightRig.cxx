@@ -6,9 +6,51 @@
 #include <vtkLightCollection.h>
 #include <vtkMatrix4x4.h>
 #include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
 
 #include <atomic>
 #include <string>
+
+namespace
+{
+// The uniform names of every array element, made once rather than every frame.
+struct LightUniformNames
+{
+  struct Directional
+  {
+    std::string direction, colour, ambientStrength, specularStrength;
+  };
+  struct Point
+  {
+    std::string position, colour, attenuation, ambientStrength, specularStrength;
+  };
+  std::vector<Directional> directional;
+  std::vector<Point> point;
+
+  LightUniformNames()
+  {
+    for (int i = 0; i < lablight::maxDirectionalLights; ++i)
+    {
+      const std::string name = "dirLights[" + std::to_string(i) + "].";
+      directional.push_back({ name + "direction", name + "colour", name + "ambientStrength",
+        name + "specularStrength" });
+    }
+    for (int i = 0; i < lablight::maxPointLights; ++i)
+    {
+      const std::string name = "pointLights[" + std::to_string(i) + "].";
+      point.push_back({ name + "position", name + "colour", name + "attenuation",
+        name + "ambientStrength", name + "specularStrength" });
+    }
+  }
+};
+
+const LightUniformNames& lightUniformNames()
+{
+  static const LightUniformNames names;
+  return names;
+}
+
+}
 
 namespace lablight
 {
@@ -97,5 +139,27 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
     }
   }
   return rig;
+}
+
+void sendLightRig(vtkShaderProgram* program, const LightRig& rig)
+{
+  const LightUniformNames& names = lightUniformNames();
+  for (size_t i = 0; i < rig.directional.size(); ++i)
+  {
+    const DirectionalLight& light = rig.directional[i];
+    program->SetUniform3f(names.directional[i].direction.c_str(), light.direction.data());
+    program->SetUniform3f(names.directional[i].colour.c_str(), light.colour.data());
+    program->SetUniformf(names.directional[i].ambientStrength.c_str(), light.ambientStrength);
+    program->SetUniformf(names.directional[i].specularStrength.c_str(), light.specularStrength);
+  }
+  for (size_t i = 0; i < rig.point.size(); ++i)
+  {
+    const PointLight& light = rig.point[i];
+    program->SetUniform3f(names.point[i].position.c_str(), light.position.data());
+    program->SetUniform3f(names.point[i].colour.c_str(), light.colour.data());
+    program->SetUniform3f(names.point[i].attenuation.c_str(), light.attenuation.data());
+    program->SetUniformf(names.point[i].ambientStrength.c_str(), light.ambientStrength);
+    program->SetUniformf(names.point[i].specularStrength.c_str(), light.specularStrength);
+  }
 }
 }

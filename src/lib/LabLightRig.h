@@ -6,6 +6,7 @@
 #include <vector>
 
 class vtkRenderer;
+class vtkShaderProgram;
 
 namespace lablight
 {
@@ -41,6 +42,9 @@ struct LightRig
 /// The renderer's lights for its active camera, the first maxDirectionalLights and
 /// maxPointLights of each kind; more, or spot lights, give one warning per process.
 LightRig eyeSpaceLights(vtkRenderer* renderer);
+
+/// Sets the lab shader's light uniforms (dirLights[i], pointLights[i]) to the rig.
+void sendLightRig(vtkShaderProgram* program, const LightRig& rig);
 }
 
 #endif

@@ -4,6 +4,8 @@
 #include "LabLightingDec.h"
 #include "LabLightingImpl.h"
 
+#include <algorithm>
+
 namespace lablight
 {
 std::string lightingDeclarations(
@@ -23,6 +25,17 @@ std::string lightingDeclarations(
     code += "#define LAB_SPECULAR_MAP " + maps.specular + "\n";
   }
   return code + LabLightingDec;
+}
+
+LabMaps labMapsOf(const std::vector<std::string>& samplers)
+{
+  const auto has = [&samplers](const char* name) {
+    return std::find(samplers.begin(), samplers.end(), name) != samplers.end();
+  };
+  LabMaps maps;
+  maps.diffuse = has("diffuseTexture") ? "diffuseTexture" : has("actortexture") ? "actortexture" : "";
+  maps.specular = has("specularTexture") ? "specularTexture" : "";
+  return maps;
 }
 
 std::string lightingImplementation()

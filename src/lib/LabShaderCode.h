@@ -5,6 +5,7 @@
 #include "LabShadingModel.h"
 
 #include <string>
+#include <vector>
 
 namespace lablight
 {
@@ -14,6 +15,10 @@ struct LabMaps
   std::string diffuse;
   std::string specular;
 };
+
+/// The lab's maps among the sampler names VTK gives an actor's textures: the property's
+/// "diffuseTexture" (else the actor's own texture, "actortexture") and "specularTexture".
+LabMaps labMapsOf(const std::vector<std::string>& samplers);
 
 /// The code for //VTK::Light::Dec: the light counts (compile-time, so that the shader's
 /// loops unroll as VTK's own per-light code does), the model, the maps, then the functions.

@@ -16,43 +16,6 @@ vtkStandardNewMacro(vtkLabPolyDataMapper);
 
 namespace
 {
-// The uniform names of every array element, made once rather than every frame.
-struct LightUniformNames
-{
-  struct Directional
-  {
-    std::string direction, colour, ambientStrength, specularStrength;
-  };
-  struct Point
-  {
-    std::string position, colour, attenuation, ambientStrength, specularStrength;
-  };
-  std::vector<Directional> directional;
-  std::vector<Point> point;
-
-  LightUniformNames()
-  {
-    for (int i = 0; i < lablight::maxDirectionalLights; ++i)
-    {
-      const std::string name = "dirLights[" + std::to_string(i) + "].";
-      directional.push_back({ name + "direction", name + "colour", name + "ambientStrength",
-        name + "specularStrength" });
-    }
-    for (int i = 0; i < lablight::maxPointLights; ++i)
-    {
-      const std::string name = "pointLights[" + std::to_string(i) + "].";
-      point.push_back({ name + "position", name + "colour", name + "attenuation",
-        name + "ambientStrength", name + "specularStrength" });
-    }
-  }
-};
-
-const LightUniformNames& lightUniformNames()
-{
-  static const LightUniformNames names;
-  return names;
-}
-
 bool isSurface(const vtkOpenGLHelper& cellBO)
 {
   return cellBO.PrimitiveType == vtkOpenGLPolyDataMapper::PrimitiveTris ||
@@ -124,23 +87,12 @@ lablight::LabMaps vtkLabPolyDataMapper::MapsOf(vtkActor* actor)
   {
     return maps;
   }
-  bool actorTexture = false;
+  std::vector<std::string> samplers;
   for (const auto& texture : this->GetTextures(actor))
   {
-    if (texture.second == "diffuseTexture")
-    {
-      maps.diffuse = texture.second;
-    }
-    else if (texture.second == "specularTexture")
-    {
-      maps.specular = texture.second;
-    }
-    actorTexture = actorTexture || texture.second == "actortexture";
+    samplers.push_back(texture.second);
   }
-  if (maps.diffuse.empty() && actorTexture)
-  {
-    maps.diffuse = "actortexture";
-  }
+  maps = lablight::labMapsOf(samplers);
   const bool haveMaps = !maps.diffuse.empty() || !maps.specular.empty();
   if (haveMaps && this->VBOs->GetNumberOfComponents("tcoord") != 2)
   {
@@ -180,24 +132,5 @@ void vtkLabPolyDataMapper::SetLightingShaderParameters(
     this->Superclass::SetLightingShaderParameters(cellBO, ren, actor);
     return;
   }
-  const lablight::LightRig& rig = this->Rig; // gathered when the shader was checked
-  const LightUniformNames& names = lightUniformNames();
-  vtkShaderProgram* program = cellBO.Program;
-  for (size_t i = 0; i < rig.directional.size(); ++i)
-  {
-    const lablight::DirectionalLight& light = rig.directional[i];
-    program->SetUniform3f(names.directional[i].direction.c_str(), light.direction.data());
-    program->SetUniform3f(names.directional[i].colour.c_str(), light.colour.data());
-    program->SetUniformf(names.directional[i].ambientStrength.c_str(), light.ambientStrength);
-    program->SetUniformf(names.directional[i].specularStrength.c_str(), light.specularStrength);
-  }
-  for (size_t i = 0; i < rig.point.size(); ++i)
-  {
-    const lablight::PointLight& light = rig.point[i];
-    program->SetUniform3f(names.point[i].position.c_str(), light.position.data());
-    program->SetUniform3f(names.point[i].colour.c_str(), light.colour.data());
-    program->SetUniform3f(names.point[i].attenuation.c_str(), light.attenuation.data());
-    program->SetUniformf(names.point[i].ambientStrength.c_str(), light.ambientStrength);
-    program->SetUniformf(names.point[i].specularStrength.c_str(), light.specularStrength);
-  }
+  lablight::sendLightRig(cellBO.Program, this->Rig); // gathered when the shader was checked
 }
