@@ -114,3 +114,7 @@ lablight_add_test_program(test_scene_builder test_scene_builder.cxx)
 target_link_libraries(test_scene_builder PRIVATE LabLightApp)
 add_test(NAME test_scene_builder COMMAND test_scene_builder)
 set_tests_properties(test_scene_builder PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
+lablight_add_test_program(test_attached_shading test_attached_shading.cxx LabCheckerTexture.cxx)
+target_link_libraries(test_attached_shading PRIVATE glm::glm)
+lablight_add_backend_test(test_attached_shading)

@@ -7,6 +7,7 @@ foreach(shader LabLightingDec LabLightingImpl)
 endforeach()
 
 set(lablight_sources
+  LabAttachedShading.cxx
   LabAttenuation.cxx
   LabBackend.cxx
   LabGlewWithoutGlx.cxx

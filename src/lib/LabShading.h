@@ -16,6 +16,12 @@ int applyLabShading(vtkRenderer* renderer, ShadingModel model = ShadingModel::Bl
 
 /// The same for one actor. Returns false when its mapper is of another kind and was kept.
 bool applyLabShading(vtkActor* actor, ShadingModel model = ShadingModel::BlinnPhong);
+
+/// Gives one actor of the renderer the lab's lighting and leaves its mapper as it is: the
+/// same GLSL goes in through the actor's vtkShaderProperty, and the renderer's lights are
+/// sent on each draw. For surfaces drawn by an OpenGL polydata mapper (false for others);
+/// the actor's own fragment shader replacements give way to the lab's.
+bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model = ShadingModel::BlinnPhong);
 }
 
 #endif

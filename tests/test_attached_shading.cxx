@@ -1,0 +1,128 @@
+// attachLabShading (the actor's vtkShaderProperty, its mapper untouched) draws what
+// applyLabShading (a vtkLabPolyDataMapper) draws: the same GLSL, the same lights.
+#include "LabCheckerTexture.h"
+#include "LabLights.h"
+#include "LabShading.h"
+#include "LabTestSupport.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkNew.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTexture.h>
+#include <vtkTexturedSphereSource.h>
+
+#include <gtest/gtest.h>
+
+namespace
+{
+struct View
+{
+  vtkSmartPointer<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkLight> extra; // a second point light, added later
+};
+
+// A textured sphere with a checker diffuse map, under 1 directional and 1 point light.
+std::unique_ptr<View> view(lablight::ShadingModel model, bool attached)
+{
+  auto v = std::make_unique<View>();
+  v->window = labtest::startWindow(200, 160);
+  vtkNew<vtkTexturedSphereSource> sphere;
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(24);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  v->actor->SetMapper(mapper);
+  v->actor->GetProperty()->SetDiffuseColor(1, 0.8, 0.6);
+  v->actor->GetProperty()->SetSpecular(1);
+  v->actor->GetProperty()->SetSpecularPower(12);
+  labtest::Checker checker;
+  checker.even = { 255, 200, 60 };
+  checker.odd = { 40, 90, 200 };
+  v->actor->GetProperty()->SetTexture("diffuseTexture", labtest::makeCheckerTexture(checker));
+  v->renderer->AddActor(v->actor);
+  v->renderer->AddLight(lablight::makeDirectionalLight({ -0.3, -0.5, -1 }, { 0.8, 0.8, 0.9 }));
+  v->renderer->AddLight(lablight::makePointLight({ 0.8, 0.6, 1.2 }, { 1, 0.35, 0.44 }, { 1, 0.6, 0.3 }));
+  v->renderer->GetActiveCamera()->SetPosition(0, 0, 3);
+  v->renderer->ResetCameraClippingRange();
+  v->window->AddRenderer(v->renderer);
+  if (attached)
+  {
+    EXPECT_TRUE(lablight::attachLabShading(v->actor, v->renderer, model));
+  }
+  else
+  {
+    EXPECT_TRUE(lablight::applyLabShading(v->actor, model));
+  }
+  return v;
+}
+
+void expectSame(View& mapper, View& attached, const char* when)
+{
+  const labtest::Image a = labtest::grab(mapper.window);
+  const labtest::Image b = labtest::grab(attached.window);
+  EXPECT_GT(labtest::luminanceDeviation(a), 10.0) << when;
+  // One GLSL, one rasteriser: any difference would be a different light or map reaching it.
+  EXPECT_LE(labtest::maxChannelDifference(a, b), 1) << when;
+}
+}
+
+TEST(AttachedShading, DrawsWhatTheLabMapperDraws)
+{
+  for (auto model : { lablight::ShadingModel::BlinnPhong, lablight::ShadingModel::Phong })
+  {
+    auto mapper = view(model, false);
+    auto attached = view(model, true);
+    ASSERT_TRUE(mapper->window && attached->window);
+    EXPECT_STREQ(attached->actor->GetMapper()->GetClassName(), "vtkOpenGLPolyDataMapper")
+      << "the mapper stays as it was";
+    expectSame(*mapper, *attached, lablight::shadingModelName(model));
+  }
+}
+
+TEST(AttachedShading, FollowsTheLightsFromFrameToFrame)
+{
+  auto mapper = view(lablight::ShadingModel::BlinnPhong, false);
+  auto attached = view(lablight::ShadingModel::BlinnPhong, true);
+  ASSERT_TRUE(mapper->window && attached->window);
+  const labtest::Image before = labtest::grab(attached->window);
+  for (View* v : { mapper.get(), attached.get() })
+  {
+    v->extra->SetPositional(true);
+    v->extra->SetConeAngle(180);
+    v->extra->SetPosition(-1, -0.5, 1.5);
+    v->extra->SetColor(0.2, 1, 0.3);
+    v->extra->SetAttenuationValues(1, 0.09, 0.032);
+    v->renderer->AddLight(v->extra);
+  }
+  expectSame(*mapper, *attached, "a point light added");
+  EXPECT_GT(labtest::fractionDifferent(before, labtest::grab(attached->window), 4), 0.05);
+  for (View* v : { mapper.get(), attached.get() })
+  {
+    v->renderer->GetActiveCamera()->Azimuth(35); // eye space moves: the lights move with it
+  }
+  expectSame(*mapper, *attached, "the camera turned");
+}
+
+TEST(AttachedShading, NoLightOnIsBlack)
+{
+  auto attached = view(lablight::ShadingModel::BlinnPhong, true);
+  ASSERT_TRUE(attached->window);
+  attached->renderer->AutomaticLightCreationOff(); // else VTK lights a headlight when none is on
+  vtkLightCollection* lights = attached->renderer->GetLights();
+  lights->InitTraversal();
+  while (vtkLight* light = lights->GetNextItem())
+  {
+    light->SwitchOff();
+  }
+  const labtest::Image image = labtest::grab(attached->window);
+  EXPECT_EQ(labtest::maxChannelDifference(image, labtest::Image{ image.width, image.height,
+    std::vector<std::uint8_t>(image.rgb.size(), 0) }), 0) << "ambient is per light: no light, no colour";
+}
