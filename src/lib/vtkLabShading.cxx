@@ -24,3 +24,8 @@ bool vtkLabShading::ApplyToActor(vtkActor* actor, int model)
 {
   return lablight::applyLabShading(actor, modelOf(model));
 }
+
+bool vtkLabShading::Attach(vtkActor* actor, vtkRenderer* renderer, int model)
+{
+  return lablight::attachLabShading(actor, renderer, modelOf(model));
+}

@@ -28,6 +28,10 @@ public:
   /// The same for one actor. Returns false when its mapper is of another kind and was kept.
   static bool ApplyToActor(vtkActor* actor, int model = BlinnPhong);
 
+  /// The lab's lighting for one actor of the renderer with its mapper kept as it is,
+  /// through the actor's shader property (lablight::attachLabShading).
+  static bool Attach(vtkActor* actor, vtkRenderer* renderer, int model = BlinnPhong);
+
 protected:
   vtkLabShading() = default;
   ~vtkLabShading() override = default;
