@@ -133,6 +133,24 @@ TEST(App, BadFilesAreOneLineAndExitOne)
   expectFailure({ folder + "/none.obj" }, 1, folder + "/none.obj: no such file");
 }
 
+TEST(App, VTKsOwnMessagesAreOursAndOneLine)
+{
+  const std::string folder = out("broken-map");
+  fs::create_directories(folder);
+  std::ofstream(folder + "/box.obj") << "mtllib box.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nusemtl m\nf 1/1 2/1 3/1\n";
+  std::ofstream(folder + "/box.mtl") << "newmtl m\nmap_Kd broken.tga\n";
+  std::ofstream(folder + "/broken.tga") << "not an image at all, but long enough to be read as a header";
+  const std::string warning = "lablight: warning: box.obj: material 'm': map_Kd 'broken.tga' cannot be read as an "
+                              "image; the material keeps its colours\n";
+  const std::string png = out("broken-map.png");
+  const labtest::Run plain = runHeadless({ folder + "/box.obj", "--output", png });
+  EXPECT_EQ(plain.exitCode, 0);
+  EXPECT_EQ(plain.err, warning) << "VTK's reader said something of its own";
+  const labtest::Run verbose = runHeadless({ folder + "/box.obj", "--output", png, "--verbose" });
+  EXPECT_NE(verbose.err.find("lablight: VTK warning: vtkTGAReader: "), std::string::npos) << verbose.err;
+  EXPECT_EQ(verbose.err.find("WARN|"), std::string::npos) << "VTK's logger is silent";
+}
+
 TEST(App, ReferenceMatchesMismatchesAndMakesNewBaselines)
 {
   const std::string scene = scenes + "lab-flat.json";

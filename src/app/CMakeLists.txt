@@ -1,7 +1,7 @@
 # The application's parts, apart from main(), so that tests can reach them.
 add_library(LabLightApp STATIC
   LabOptions.cxx LabReference.cxx LabRender.cxx LabScene.cxx LabSceneBuilder.cxx LabViewer.cxx
-  vtkLabInteractorStyle.cxx)
+  vtkLabInteractorStyle.cxx vtkLabOutputWindow.cxx)
 target_include_directories(LabLightApp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(LabLightApp PUBLIC LabLight::LabLight ${VTK_LIBRARIES} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(LabLightApp PRIVATE LABLIGHT_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #include "LabSceneBuilder.h"
 #include "LabViewer.h"
 #include "vtkLabInteractorStyle.h"
+#include "vtkLabOutputWindow.h"
 
 #include <vtkImageData.h>
 #include <vtkRenderWindow.h>
@@ -136,6 +137,7 @@ int main(int argc, char** argv)
   {
     return *stop;
   }
+  vtkLabOutputWindow::Install(options.verbose);
   const bool onScreen = options.output.empty() && options.reference.empty();
   if (onScreen && !(options.backend == Backend::Auto || options.backend == Backend::X))
   {

@@ -1,0 +1,66 @@
+#include "vtkLabOutputWindow.h"
+
+#include <vtkLogger.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+
+#include <iostream>
+#include <sstream>
+#include <string>
+
+vtkStandardNewMacro(vtkLabOutputWindow);
+
+namespace
+{
+// VTK writes "ERROR: In file.cxx, line 12\nvtkClass (0x55...): what\n\n": keep "vtkClass: what".
+std::string oneLine(const std::string& text)
+{
+  std::istringstream lines(text);
+  std::string first;
+  for (std::string line; std::getline(lines, line);)
+  {
+    const size_t object = line.find(" (0x");
+    const size_t colon = line.find("): ");
+    if (object != std::string::npos && colon != std::string::npos && object < colon)
+    {
+      return line.substr(0, object) + ": " + line.substr(colon + 3);
+    }
+    if (first.empty() && line.find_first_not_of(" \t") != std::string::npos)
+    {
+      first = line;
+    }
+  }
+  return first;
+}
+}
+
+void vtkLabOutputWindow::Install(bool verbose)
+{
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // its coloured lines repeat ours
+  vtkNew<vtkLabOutputWindow> window;
+  window->Verbose = verbose;
+  vtkOutputWindow::SetInstance(window);
+}
+
+void vtkLabOutputWindow::DisplayText(const char* text)
+{
+  const std::string message = text ? text : "";
+  switch (this->GetCurrentMessageType())
+  {
+    case MESSAGE_TYPE_ERROR:
+      std::cerr << "lablight: VTK error: " << (this->Verbose ? message : oneLine(message) + "\n");
+      break;
+    case MESSAGE_TYPE_WARNING:
+    case MESSAGE_TYPE_GENERIC_WARNING:
+      if (this->Verbose)
+      {
+        std::cerr << "lablight: VTK warning: " << oneLine(message) << "\n";
+      }
+      break;
+    default:
+      if (this->Verbose)
+      {
+        std::cerr << message;
+      }
+  }
+}
