@@ -68,6 +68,21 @@ TEST(Backends, AutoWithoutDisplayRendersHeadless)
   EXPECT_EQ(labtest::maxChannelDifference(image, renderOn("egl", { "--resolution", "320,200" })), 0);
 }
 
+TEST(Backends, WithoutEGLAutoFallsBackToOSMesa)
+{
+  // glvnd finds no EGL vendor library: as on a machine without Mesa's EGL.
+  const std::map<std::string, std::optional<std::string>> noEGL{ { "DISPLAY", std::nullopt },
+    { "__EGL_VENDOR_LIBRARY_FILENAMES", "/nonexistent/egl_vendor.json" } };
+  labtest::Run egl = runLablight({ model, "--output", output("no-egl.png"), "--backend", "egl" }, noEGL);
+  EXPECT_EQ(egl.exitCode, 3);
+  EXPECT_EQ(egl.err, "lablight: egl: no EGL display could be opened (neither the surfaceless platform nor a device)\n");
+  const std::string png = output("fallback.png");
+  labtest::Run fallback = runLablight({ model, "--output", png, "--verbose", "--resolution", "320,200" }, noEGL);
+  EXPECT_EQ(fallback.exitCode, 0) << fallback.err;
+  EXPECT_EQ(fallback.err, "lablight: rendered on osmesa\n");
+  EXPECT_EQ(labtest::maxChannelDifference(labtest::readPng(png), renderOn("egl", { "--resolution", "320,200" })), 0);
+}
+
 TEST(Backends, UnknownBackendIsABadOption)
 {
   labtest::Run run = runLablight({ model, "--output", output("no.png"), "--backend", "vulkan" });
