@@ -18,3 +18,17 @@ test -f "$stage/share/lablight/scenes/lab8.json"
 (cd "$work" && "$stage/bin/lablight" --backend egl --resolution 320,240 --output "$work/lab8.png")
 "$python" "$source/tests/check_png.py" "$work/lab8.png" 320 240
 PYTHONPATH="$stage/$site" LABLIGHT_TEST_BACKEND=egl "$python" "$source/tests/test_python.py" "$work"
+# Every installed header compiles against the installed package alone.
+mkdir -p "$work/headers"
+for header in "$stage"/include/lablight/*.h; do echo "#include <$(basename "$header")>"; done > "$work/headers/all.cxx"
+echo 'int main() { return 0; }' >> "$work/headers/all.cxx"
+cat > "$work/headers/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.16)
+project(headers CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(LabLight REQUIRED)
+add_executable(every_header all.cxx)
+target_link_libraries(every_header PRIVATE LabLight::LabLight)
+CMAKE
+cmake -S "$work/headers" -B "$work/headers/build" -DCMAKE_PREFIX_PATH="$stage" >/dev/null
+cmake --build "$work/headers/build" >/dev/null

@@ -52,18 +52,23 @@ set(lablight_nowrap_headers
   LabGlewWithoutGlx.h
   LabLightRig.h
   LabLights.h
-  LabObjDiagnostics.h
-  LabObjParse.h
+  LabObjPart.h
   LabOSMesa.h
   LabShaderCode.h
   LabShading.h
   LabShadingModel.h)
 # The importer's and the mapper's insides, not installed.
 set(lablight_private_headers
+  LabBuffer.h
   LabMapCache.h
   LabMappedFile.h
   LabMtl.h
+  LabObjCount.h
+  LabObjDiagnostics.h
+  LabObjLineReader.h
   LabObjMesh.h
+  LabObjParse.h
+  LabObjPiece.h
   LabReadFile.h
   LabTriangulate.h)
 

@@ -5,6 +5,7 @@
 
 #include "LabBuffer.h"
 #include "LabObjDiagnostics.h"
+#include "LabObjPart.h"
 
 #include <cstdint>
 #include <functional>
@@ -37,13 +38,6 @@ struct Run
   std::int32_t material;
   std::int32_t smoothing;
   std::int32_t part;
-};
-
-/// A distinct (o, g) pair of names, in the order the file first uses it.
-struct Part
-{
-  std::string object;
-  std::string group;
 };
 
 struct Mtllib

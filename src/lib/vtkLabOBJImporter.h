@@ -21,7 +21,7 @@
 #define vtkLabOBJImporter_h
 
 #include "LabLightModule.h"
-#include "LabObjParse.h"
+#include "LabObjPart.h"
 
 #include <vtkImporter.h>
 #include <vtkSmartPointer.h>
