@@ -1,12 +1,13 @@
 #include "LabTestSupport.h"
 
+#include "LabSnapshot.h"
+
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -70,13 +71,7 @@ Image fromVtk(vtkImageData* data)
 
 Image grab(vtkRenderWindow* window)
 {
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> pixels;
-  pixels->SetInput(window);
-  pixels->SetInputBufferTypeToRGB();
-  pixels->ReadFrontBufferOff();
-  pixels->Update();
-  return fromVtk(pixels->GetOutput());
+  return fromVtk(lablight::snapshot(window));
 }
 
 Image readPng(const std::string& path)

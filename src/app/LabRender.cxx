@@ -7,7 +7,6 @@
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -59,18 +58,6 @@ std::string importActors(const std::string& path, vtkRenderer* renderer, ImportL
   }
   actors = importer->GetImportedActors();
   return {};
-}
-
-vtkSmartPointer<vtkImageData> grabImage(vtkRenderWindow* window)
-{
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> pixels;
-  pixels->SetInput(window);
-  pixels->SetInputBufferTypeToRGB();
-  pixels->ReadFrontBufferOff();
-  pixels->Update();
-  vtkSmartPointer<vtkImageData> image = pixels->GetOutput();
-  return image;
 }
 
 PngOutput::PngOutput(std::string path)

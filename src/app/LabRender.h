@@ -10,7 +10,6 @@
 class vtkActor;
 class vtkImageData;
 class vtkRenderer;
-class vtkRenderWindow;
 
 namespace lablight
 {
@@ -27,8 +26,6 @@ struct ImportLog
 std::string importActors(const std::string& path, vtkRenderer* renderer, ImportLog log,
   std::vector<vtkSmartPointer<vtkActor>>& actors);
 
-/// Renders the window and reads back its pixels, 8-bit RGB.
-vtkSmartPointer<vtkImageData> grabImage(vtkRenderWindow* window);
 
 /// Writes the image to a PNG at once, through a temporary file; returns an error line.
 std::string writePngFile(const std::string& path, vtkImageData* image);

@@ -2,6 +2,7 @@
 
 #include "LabAttenuation.h"
 #include "LabRender.h"
+#include "LabSnapshot.h"
 #include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
@@ -199,7 +200,7 @@ std::string LabViewer::saveScreenshot()
       break;
     }
   }
-  const std::string why = writePngFile(name, grabImage(this->Renderer->GetRenderWindow()));
+  const std::string why = writePngFile(name, snapshot(this->Renderer->GetRenderWindow()));
   return why.empty() ? name : why;
 }
 

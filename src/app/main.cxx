@@ -5,6 +5,7 @@
 #include "LabOptions.h"
 #include "LabReference.h"
 #include "LabRender.h"
+#include "LabSnapshot.h"
 #include "LabSceneBuilder.h"
 #include "LabViewer.h"
 #include "vtkLabInteractorStyle.h"
@@ -77,7 +78,7 @@ Progress loadProgress(bool quiet)
 // Writes the render, compares it with the baseline when asked; returns the exit code.
 int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& output)
 {
-  vtkSmartPointer<vtkImageData> image = grabImage(window);
+  vtkSmartPointer<vtkImageData> image = snapshot(window);
   if (!options.output.empty())
   {
     if (std::string why = output.write(image); !why.empty())

@@ -27,6 +27,7 @@ set(lablight_sources
   LabShaderCode.cxx
   LabShading.cxx
   LabShadingModel.cxx
+  LabSnapshot.cxx
   LabTriangulate.cxx
   vtkLabEGLRenderWindow.cxx
   vtkLabHeadlessRenderWindow.cxx
@@ -56,7 +57,8 @@ set(lablight_nowrap_headers
   LabOSMesa.h
   LabShaderCode.h
   LabShading.h
-  LabShadingModel.h)
+  LabShadingModel.h
+  LabSnapshot.h)
 # The importer's and the mapper's insides, not installed.
 set(lablight_private_headers
   LabBuffer.h
