@@ -65,13 +65,16 @@ Progress loadProgress(bool quiet)
     return {};
   }
   const auto start = std::chrono::steady_clock::now();
-  return [start, shown = false](size_t placed, size_t total) mutable {
-    if (!shown && std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500))
+  return [start, last = start](size_t placed, size_t total) mutable {
+    const auto now = std::chrono::steady_clock::now();
+    const bool late = now - start >= std::chrono::milliseconds(500);
+    const bool done = placed == total;
+    // Once it is late, a line every tenth of a second, and the last one.
+    if (late && (done || now - last >= std::chrono::milliseconds(100)))
     {
-      return;
+      last = now;
+      std::fprintf(stderr, "\rlablight: loading %zu/%zu models%s", placed, total, done ? "\n" : "");
     }
-    shown = true;
-    std::fprintf(stderr, "\rlablight: loading %zu/%zu models%s", placed, total, placed == total ? "\n" : "");
   };
 }
 
