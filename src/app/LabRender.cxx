@@ -1,5 +1,7 @@
 #include "LabRender.h"
 
+#include "LabScene.h"
+
 #include "vtkLabOBJImporter.h"
 
 #include <vtkActor.h>
@@ -15,7 +17,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 namespace fs = std::filesystem;
@@ -25,14 +26,9 @@ namespace lablight
 std::string importActors(const std::string& path, vtkRenderer* renderer, ImportLog log,
   std::vector<vtkSmartPointer<vtkActor>>& actors)
 {
-  std::error_code error;
-  if (!fs::is_regular_file(path, error))
+  if (std::string why = fileProblem(path); !why.empty())
   {
-    return path + ": " + (fs::exists(path, error) ? "not a regular file" : "no such file");
-  }
-  if (!std::ifstream(path))
-  {
-    return path + ": cannot be read";
+    return why;
   }
   vtkNew<vtkLabOBJImporter> importer;
   importer->SetFileName(path.c_str());

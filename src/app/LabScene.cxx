@@ -390,14 +390,23 @@ std::string syntaxError(const json::parse_error& error)
 }
 }
 
+std::string fileProblem(const std::string& path)
+{
+  std::error_code error;
+  if (!fs::is_regular_file(path, error))
+  {
+    return path + ": " + (fs::exists(path, error) ? "not a regular file" : "no such file");
+  }
+  return std::ifstream(path) ? std::string() : path + ": cannot be read";
+}
+
 Scene loadScene(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code error;
-  if (!fs::is_regular_file(path, error) || !in)
+  if (std::string why = fileProblem(path); !why.empty())
   {
-    throw SceneError(path + ": " + (fs::exists(path, error) ? "cannot be read" : "no such file"));
+    throw SceneError(why);
   }
+  std::ifstream in(path, std::ios::binary);
   json document;
   try
   {
@@ -479,10 +488,9 @@ Scene sceneFromFiles(const std::vector<std::string>& files)
     const std::string extension = lowerExtension(file);
     if (extension == ".obj")
     {
-      std::error_code error;
-      if (!fs::is_regular_file(file, error))
+      if (std::string why = fileProblem(file); !why.empty())
       {
-        throw SceneError(file + ": " + (fs::exists(file, error) ? "not a regular file" : "no such file"));
+        throw SceneError(why);
       }
       ObjectSpec object;
       object.model = file;

@@ -76,6 +76,9 @@ struct Scene
   std::vector<ScatterSpec> scatters;
 };
 
+/// Why the file cannot be read ("path: no such file", ...), or empty when it can.
+std::string fileProblem(const std::string& path);
+
 /// Reads and checks a scene file; throws SceneError naming the file and the key path.
 Scene loadScene(const std::string& path);
 
