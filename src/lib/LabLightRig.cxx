@@ -11,6 +11,8 @@
 #include <atomic>
 #include <string>
 
+namespace lablight
+{
 namespace
 {
 // The uniform names of every array element, made once rather than every frame.
@@ -29,13 +31,13 @@ struct LightUniformNames
 
   LightUniformNames()
   {
-    for (int i = 0; i < lablight::maxDirectionalLights; ++i)
+    for (int i = 0; i < maxDirectionalLights; ++i)
     {
       const std::string name = "dirLights[" + std::to_string(i) + "].";
       directional.push_back({ name + "direction", name + "colour", name + "ambientStrength",
         name + "specularStrength" });
     }
-    for (int i = 0; i < lablight::maxPointLights; ++i)
+    for (int i = 0; i < maxPointLights; ++i)
     {
       const std::string name = "pointLights[" + std::to_string(i) + "].";
       point.push_back({ name + "position", name + "colour", name + "attenuation",
@@ -50,12 +52,6 @@ const LightUniformNames& lightUniformNames()
   return names;
 }
 
-}
-
-namespace lablight
-{
-namespace
-{
 void warnOnce(std::atomic<bool>& warned, const std::string& line)
 {
   if (!warned.exchange(true))
