@@ -22,13 +22,19 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(LabLightDependencies)
-# Installed programs and Python modules find liblablight in the prefix's library folder.
+# Installed programs and Python modules find liblablight-* in the prefix's library folder.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-# The library is a VTK module (src/lib/vtk.module): VTK's packaging and wrapping expect one.
+# The library is three VTK modules, one folder each (VTK's packaging and wrapping expect
+# modules): the OBJ import, the lab shading and the render contexts never include each other.
 set(BUILD_SHARED_LIBS ON)
-vtk_module_scan(MODULE_FILES ${PROJECT_SOURCE_DIR}/src/lib/vtk.module
-  REQUEST_MODULES LabLight::LabLight PROVIDES_MODULES lablight_modules ENABLE_TESTS OFF)
+vtk_module_scan(
+  MODULE_FILES
+    ${PROJECT_SOURCE_DIR}/src/import/vtk.module
+    ${PROJECT_SOURCE_DIR}/src/shading/vtk.module
+    ${PROJECT_SOURCE_DIR}/src/context/vtk.module
+  REQUEST_MODULES LabLight::Import LabLight::Shading LabLight::Context
+  PROVIDES_MODULES lablight_modules ENABLE_TESTS OFF)
 set(LABLIGHT_CMAKE_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/LabLight)
 # Debian's VTK config carries absolute default destinations, which vtk_module_build
 # refuses: every destination is given here, relative to the prefix.
@@ -41,8 +47,11 @@ vtk_module_build(MODULES ${lablight_modules} PACKAGE LabLight INSTALL_EXPORT Lab
   CMAKE_DESTINATION ${LABLIGHT_CMAKE_DESTINATION}
   LICENSE_DESTINATION ${CMAKE_INSTALL_DATADIR}/licenses/lablight
   HIERARCHY_DESTINATION ${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/LabLight)
-# The library's file keeps its lower-case name, liblablight.so.
-set_target_properties(LabLight PROPERTIES OUTPUT_NAME lablight)
+# The libraries' files keep lower-case names: liblablight-import.so, ...
+foreach(part Import Shading Context)
+  string(TOLOWER ${part} lower)
+  set_target_properties(${part} PROPERTIES OUTPUT_NAME lablight-${lower})
+endforeach()
 include(LabLightPackage)
 add_subdirectory(python)
 
@@ -53,4 +62,7 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
-add_subdirectory(bench)
+option(LABLIGHT_BUILD_BENCHMARKS "Build the benchmarks (bench/)" ON)
+if(LABLIGHT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

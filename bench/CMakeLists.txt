@@ -1,7 +1,8 @@
 # Benchmarks (never timed tests): run from build/bin; see each file's first comment.
+find_package(benchmark REQUIRED)
 function(lablight_add_benchmark target)
   add_executable(${target} ${ARGN})
-  target_link_libraries(${target} PRIVATE LabLight::LabLight ${VTK_LIBRARIES} benchmark::benchmark)
+  target_link_libraries(${target} PRIVATE LabLight::Import LabLight::Shading LabLight::Context ${VTK_LIBRARIES} benchmark::benchmark)
   vtk_module_autoinit(TARGETS ${target} MODULES ${VTK_LIBRARIES})
 endfunction()
 

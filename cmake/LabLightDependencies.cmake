@@ -30,5 +30,4 @@ find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+# GoogleTest is found in tests/, Google Benchmark in bench/: only when they are built.

@@ -1,7 +1,7 @@
 # find_package(LabLight): the config and version files beside vtk_module_build's targets file.
 include(CMakePackageConfigHelpers)
-# The VTK modules that LabLight's public headers use: vtk.module's DEPENDS.
-set(LABLIGHT_VTK_PUBLIC_COMPONENTS "CommonCore IOImport RenderingCore RenderingOpenGL2")
+# The VTK modules that LabLight's public headers use: the DEPENDS of its vtk.module files.
+set(LABLIGHT_VTK_PUBLIC_COMPONENTS "CommonCore CommonDataModel IOImport RenderingCore RenderingOpenGL2")
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/LabLightConfig.cmake.in
   ${PROJECT_BINARY_DIR}/LabLightConfig.cmake
   INSTALL_DESTINATION ${LABLIGHT_CMAKE_DESTINATION})

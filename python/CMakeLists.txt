@@ -9,10 +9,12 @@ vtk_module_wrap_python(MODULES ${lablight_modules} TARGET LabLight::Python
   PYTHON_PACKAGE lablight MODULE_DESTINATION ${LABLIGHT_PYTHON_DESTINATION}
   SOABI ${Python3_SOABI} INSTALL_HEADERS OFF)
 
-# The extension lives in <prefix>/<site dir>/lablight and finds liblablight in the library folder.
+# The extension lives in <prefix>/<site dir>/lablight and finds liblablight-* in the library folder.
 file(RELATIVE_PATH lablight_python_to_lib
   /${LABLIGHT_PYTHON_DESTINATION}/lablight /${CMAKE_INSTALL_LIBDIR})
-set_target_properties(LabLightPython PROPERTIES INSTALL_RPATH "$ORIGIN/${lablight_python_to_lib}")
+foreach(part Import Shading Context)
+  set_target_properties(LabLight${part}Python PROPERTIES INSTALL_RPATH "$ORIGIN/${lablight_python_to_lib}")
+endforeach()
 
 configure_file(lablight/__init__.py
   ${PROJECT_BINARY_DIR}/${LABLIGHT_PYTHON_DESTINATION}/lablight/__init__.py COPYONLY)

@@ -1,9 +1,21 @@
-# The application's parts, apart from main(), so that tests can reach them.
+# The application's layers, apart from main(), so that tests can reach them:
+# cli/ (the command line), scene/ (scene files and building them in VTK), output/ (PNG
+# files and baselines), viewer/ (the window and its keys).
 add_library(LabLightApp STATIC
-  LabOptions.cxx LabReference.cxx LabRender.cxx LabScene.cxx LabSceneBuilder.cxx LabViewer.cxx
-  vtkLabInteractorStyle.cxx vtkLabOutputWindow.cxx)
-target_include_directories(LabLightApp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(LabLightApp PUBLIC LabLight::LabLight ${VTK_LIBRARIES} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  cli/LabOptions.cxx
+  output/LabReference.cxx
+  output/LabRender.cxx
+  scene/LabScene.cxx
+  scene/LabSceneBuilder.cxx
+  viewer/LabViewer.cxx
+  viewer/vtkLabInteractorStyle.cxx
+  vtkLabOutputWindow.cxx)
+target_include_directories(LabLightApp PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/scene
+  ${CMAKE_CURRENT_SOURCE_DIR}/output ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+target_link_libraries(LabLightApp
+  PUBLIC LabLight::Import LabLight::Shading LabLight::Context ${VTK_LIBRARIES}
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(LabLightApp PRIVATE LABLIGHT_VERSION="${PROJECT_VERSION}")
 
 add_executable(lablight main.cxx)

@@ -19,7 +19,7 @@ VIEW_ANGLE = 30.0  # degrees, vertical
 EYE_Z = 5.0
 # As test_lab_lighting.cxx: 8-bit rounding and GPU float arithmetic stay well under 2/255.
 TOLERANCE = 2.0
-SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 OUTPUT_DIR = sys.argv.pop(1) if len(sys.argv) > 1 else "."
 
 
@@ -68,7 +68,7 @@ def point(position, attenuation, colour=(1, 1, 1), ambient=0.2, specular=0.5):
     return light
 
 
-# The contract of shared/lab8-lighting.md in eye space, a twin of tests/LabLightingReference.cxx.
+# The contract of shared/lab8-lighting.md in eye space, a twin of tests/support/LabLightingReference.cxx.
 def sub(a, b):
     return [x - y for x, y in zip(a, b)]
 

@@ -3,7 +3,6 @@
 // casting its ray through the camera.
 #include "LabCheckerTexture.h"
 #include "LabLightingReference.h"
-#include "LabLightRig.h"
 #include "LabLights.h"
 #include "LabTestSupport.h"
 #include "vtkLabPolyDataMapper.h"

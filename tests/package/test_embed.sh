@@ -12,12 +12,12 @@ cmake -S "$source/examples/embed" -B "$work/build" -DCMAKE_PREFIX_PATH="$stage" 
 cmake --build "$work/build"
 unset DISPLAY
 "$work/build/lablight_embed" "$work/embed.png"
-"$python" "$source/tests/check_png.py" "$work/embed.png" 640 480
+"$python" "$source/tests/support/check_png.py" "$work/embed.png" 640 480
 # The installed program finds its demo scene in <prefix>/share/lablight.
 test -f "$stage/share/lablight/scenes/lab8.json"
 (cd "$work" && "$stage/bin/lablight" --backend egl --resolution 320,240 --output "$work/lab8.png")
-"$python" "$source/tests/check_png.py" "$work/lab8.png" 320 240
-PYTHONPATH="$stage/$site" LABLIGHT_TEST_BACKEND=egl "$python" "$source/tests/test_python.py" "$work"
+"$python" "$source/tests/support/check_png.py" "$work/lab8.png" 320 240
+PYTHONPATH="$stage/$site" LABLIGHT_TEST_BACKEND=egl "$python" "$source/tests/package/test_python.py" "$work"
 # Every installed header compiles against the installed package alone.
 mkdir -p "$work/headers"
 for header in "$stage"/include/lablight/*.h; do echo "#include <$(basename "$header")>"; done > "$work/headers/all.cxx"

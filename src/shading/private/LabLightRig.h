@@ -2,6 +2,8 @@
 #ifndef LabLightRig_h
 #define LabLightRig_h
 
+#include "LabLights.h"
+
 #include <array>
 #include <vector>
 
@@ -10,10 +12,6 @@ class vtkShaderProgram;
 
 namespace lablight
 {
-/// Array sizes of the lab shader (shaders/LabLightingDec.glsl gets them as #defines).
-constexpr int maxDirectionalLights = 4;
-constexpr int maxPointLights = 32;
-
 using Vec3f = std::array<float, 3>;
 
 struct DirectionalLight

@@ -1,6 +1,7 @@
 #include "vtkLabPolyDataMapper.h"
 
 #include "LabLightRig.h"
+#include "LabShaderCode.h"
 
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
@@ -9,10 +10,30 @@
 #include <vtkProperty.h>
 #include <vtkShaderProgram.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkLabPolyDataMapper);
+
+class vtkLabPolyDataMapper::vtkInternals
+{
+public:
+  // The lighting complexity the renderer asked for, per primitive, before the lab raised
+  // it to 1 so that VTK declares the normal and the eye-space position the lab needs.
+  std::map<const vtkOpenGLHelper*, int> RendererLightComplexity;
+  // This frame's lights, and the light counts each primitive's shader was built for.
+  lablight::LightRig Rig;
+  std::map<const vtkOpenGLHelper*, std::pair<size_t, size_t>> BuiltLightCounts;
+  bool WarnedMapsWithoutTCoords = false;
+};
+
+vtkLabPolyDataMapper::vtkLabPolyDataMapper()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkLabPolyDataMapper::~vtkLabPolyDataMapper() = default;
 
 namespace
 {
@@ -27,6 +48,7 @@ void vtkLabPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ShadingModel: " << lablight::shadingModelName(this->ShadingModel) << "\n";
+  os << indent << "UseMaps: " << (this->UseMaps ? "On" : "Off") << "\n";
 }
 
 void vtkLabPolyDataMapper::SetShadingModel(lablight::ShadingModel model)
@@ -50,20 +72,20 @@ void vtkLabPolyDataMapper::SetUseMaps(bool use)
 bool vtkLabPolyDataMapper::LabShades(vtkOpenGLHelper& cellBO, vtkActor* actor)
 {
   return actor->GetProperty()->GetLighting() && !this->DrawingVertices &&
-    (isSurface(cellBO) || this->RendererLightComplexity[&cellBO] > 0);
+    (isSurface(cellBO) || this->Internals->RendererLightComplexity[&cellBO] > 0);
 }
 
 bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
 {
   auto& info = this->PrimitiveInfo[&cellBO];
-  auto asked = this->RendererLightComplexity.find(&cellBO);
-  if (asked != this->RendererLightComplexity.end())
+  auto asked = this->Internals->RendererLightComplexity.find(&cellBO);
+  if (asked != this->Internals->RendererLightComplexity.end())
   {
     info.LastLightComplexity = asked->second; // so that VTK compares like with like
   }
   bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
-  this->RendererLightComplexity[&cellBO] = info.LastLightComplexity;
+  this->Internals->RendererLightComplexity[&cellBO] = info.LastLightComplexity;
   if (!this->LabShades(cellBO, actor))
   {
     return rebuild;
@@ -72,9 +94,9 @@ bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(
   {
     info.LastLightComplexity = 1;
   }
-  this->Rig = lablight::eyeSpaceLights(ren);
-  const std::pair<size_t, size_t> counts(this->Rig.directional.size(), this->Rig.point.size());
-  auto& built = this->BuiltLightCounts[&cellBO];
+  this->Internals->Rig = lablight::eyeSpaceLights(ren);
+  const std::pair<size_t, size_t> counts(this->Internals->Rig.directional.size(), this->Internals->Rig.point.size());
+  auto& built = this->Internals->BuiltLightCounts[&cellBO];
   rebuild = rebuild || built != counts;
   built = counts;
   return rebuild;
@@ -96,11 +118,11 @@ lablight::LabMaps vtkLabPolyDataMapper::MapsOf(vtkActor* actor)
   const bool haveMaps = !maps.diffuse.empty() || !maps.specular.empty();
   if (haveMaps && this->VBOs->GetNumberOfComponents("tcoord") != 2)
   {
-    if (!this->WarnedMapsWithoutTCoords)
+    if (!this->Internals->WarnedMapsWithoutTCoords)
     {
       vtkWarningMacro(<< "lab shading: the geometry has no 2D texture coordinates; its "
                          "diffuse and specular maps are ignored");
-      this->WarnedMapsWithoutTCoords = true;
+      this->Internals->WarnedMapsWithoutTCoords = true;
     }
     return {};
   }
@@ -116,7 +138,7 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
       lablight::lightingDeclarations(this->ShadingModel, this->MapsOf(actor),
-        int(this->Rig.directional.size()), int(this->Rig.point.size())));
+        int(this->Internals->Rig.directional.size()), int(this->Internals->Rig.point.size())));
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", lablight::lightingImplementation());
     vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", "");
     shaders[vtkShader::Fragment]->SetSource(fs);
@@ -132,5 +154,5 @@ void vtkLabPolyDataMapper::SetLightingShaderParameters(
     this->Superclass::SetLightingShaderParameters(cellBO, ren, actor);
     return;
   }
-  lablight::sendLightRig(cellBO.Program, this->Rig); // gathered when the shader was checked
+  lablight::sendLightRig(cellBO.Program, this->Internals->Rig); // gathered when the shader was checked
 }

@@ -12,10 +12,10 @@
 #ifndef vtkLabLight_h
 #define vtkLabLight_h
 
-#include "LabLightModule.h"
+#include "LabLightShadingModule.h"
 #include <vtkLight.h>
 
-class LABLIGHT_EXPORT vtkLabLight : public vtkLight
+class LABLIGHTSHADING_EXPORT vtkLabLight : public vtkLight
 {
 public:
   static vtkLabLight* New();

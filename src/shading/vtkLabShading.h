@@ -3,14 +3,14 @@
 #ifndef vtkLabShading_h
 #define vtkLabShading_h
 
-#include "LabLightModule.h"
+#include "LabLightShadingModule.h"
 
 #include <vtkObject.h>
 
 class vtkActor;
 class vtkRenderer;
 
-class LABLIGHT_EXPORT vtkLabShading : public vtkObject
+class LABLIGHTSHADING_EXPORT vtkLabShading : public vtkObject
 {
 public:
   static vtkLabShading* New();

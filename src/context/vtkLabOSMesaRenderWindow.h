@@ -4,12 +4,12 @@
 #ifndef vtkLabOSMesaRenderWindow_h
 #define vtkLabOSMesaRenderWindow_h
 
-#include "LabLightModule.h"
+#include "LabLightContextModule.h"
 #include "vtkLabHeadlessRenderWindow.h"
 
 #include <vector>
 
-class LABLIGHT_EXPORT vtkLabOSMesaRenderWindow : public vtkLabHeadlessRenderWindow
+class LABLIGHTCONTEXT_EXPORT vtkLabOSMesaRenderWindow : public vtkLabHeadlessRenderWindow
 {
 public:
   static vtkLabOSMesaRenderWindow* New();

@@ -13,6 +13,11 @@ namespace lablight
 {
 using Vec3 = std::array<double, 3>;
 
+/// The most lights of each kind the lab shader draws (shaders/LabLightingDec.glsl gets
+/// them as #defines); more are dropped with one warning.
+constexpr int maxDirectionalLights = 4;
+constexpr int maxPointLights = 32;
+
 /// A scene light infinitely far away, travelling along `direction` (world space).
 vtkSmartPointer<vtkLabLight> makeDirectionalLight(const Vec3& direction, const Vec3& colour = { 1, 1, 1 },
   double ambient = vtkLabLight::DefaultAmbientStrength,

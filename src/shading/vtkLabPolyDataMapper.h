@@ -12,16 +12,19 @@
 #ifndef vtkLabPolyDataMapper_h
 #define vtkLabPolyDataMapper_h
 
-#include "LabLightModule.h"
-#include "LabLightRig.h"
-#include "LabShaderCode.h"
+#include "LabLightShadingModule.h"
 #include "LabShadingModel.h"
 
 #include <vtkOpenGLPolyDataMapper.h>
 
-#include <map>
+#include <memory>
 
-class LABLIGHT_EXPORT vtkLabPolyDataMapper : public vtkOpenGLPolyDataMapper
+namespace lablight
+{
+struct LabMaps;
+}
+
+class LABLIGHTSHADING_EXPORT vtkLabPolyDataMapper : public vtkOpenGLPolyDataMapper
 {
 public:
   static vtkLabPolyDataMapper* New();
@@ -36,8 +39,8 @@ public:
   bool GetUseMaps() const { return this->UseMaps; }
 
 protected:
-  vtkLabPolyDataMapper() = default;
-  ~vtkLabPolyDataMapper() override = default;
+  vtkLabPolyDataMapper();
+  ~vtkLabPolyDataMapper() override;
 
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
   void ReplaceShaderValues(
@@ -55,13 +58,8 @@ private:
 
   lablight::ShadingModel ShadingModel = lablight::ShadingModel::BlinnPhong;
   bool UseMaps = true;
-  // The lighting complexity the renderer asked for, per primitive, before the lab raised
-  // it to 1 so that VTK declares the normal and the eye-space position the lab needs.
-  std::map<const vtkOpenGLHelper*, int> RendererLightComplexity;
-  // This frame's lights, and the light counts each primitive's shader was built for.
-  lablight::LightRig Rig;
-  std::map<const vtkOpenGLHelper*, std::pair<size_t, size_t>> BuiltLightCounts;
-  bool WarnedMapsWithoutTCoords = false;
+  class vtkInternals; // the light rig and per-primitive state, kept out of this header
+  std::unique_ptr<vtkInternals> Internals;
 };
 
 #endif

@@ -3,10 +3,10 @@
 #ifndef vtkLabEGLRenderWindow_h
 #define vtkLabEGLRenderWindow_h
 
-#include "LabLightModule.h"
+#include "LabLightContextModule.h"
 #include "vtkLabHeadlessRenderWindow.h"
 
-class LABLIGHT_EXPORT vtkLabEGLRenderWindow : public vtkLabHeadlessRenderWindow
+class LABLIGHTCONTEXT_EXPORT vtkLabEGLRenderWindow : public vtkLabHeadlessRenderWindow
 {
 public:
   static vtkLabEGLRenderWindow* New();

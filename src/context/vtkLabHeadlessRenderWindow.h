@@ -4,12 +4,12 @@
 #ifndef vtkLabHeadlessRenderWindow_h
 #define vtkLabHeadlessRenderWindow_h
 
-#include "LabLightModule.h"
+#include "LabLightContextModule.h"
 #include <vtkGenericOpenGLRenderWindow.h>
 
 #include <string>
 
-class LABLIGHT_EXPORT vtkLabHeadlessRenderWindow : public vtkGenericOpenGLRenderWindow
+class LABLIGHTCONTEXT_EXPORT vtkLabHeadlessRenderWindow : public vtkGenericOpenGLRenderWindow
 {
 public:
   vtkTypeMacro(vtkLabHeadlessRenderWindow, vtkGenericOpenGLRenderWindow);

@@ -20,7 +20,7 @@
 #ifndef vtkLabOBJImporter_h
 #define vtkLabOBJImporter_h
 
-#include "LabLightModule.h"
+#include "LabLightImportModule.h"
 #include "LabObjPart.h"
 
 #include <vtkImporter.h>
@@ -31,7 +31,7 @@
 
 class vtkActor;
 
-class LABLIGHT_EXPORT vtkLabOBJImporter : public vtkImporter
+class LABLIGHTIMPORT_EXPORT vtkLabOBJImporter : public vtkImporter
 {
 public:
   static vtkLabOBJImporter* New();

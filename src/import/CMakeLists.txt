@@ -1,0 +1,19 @@
+vtk_module_add_module(LabLight::Import
+  SOURCES
+    vtkLabOBJImporter.cxx
+    private/LabMapCache.cxx
+    private/LabMappedFile.cxx
+    private/LabMtl.cxx
+    private/LabObjCount.cxx
+    private/LabObjDiagnostics.cxx
+    private/LabObjMesh.cxx
+    private/LabObjParse.cxx
+    private/LabObjPiece.cxx
+    private/LabReadFile.cxx
+    private/LabTriangulate.cxx
+  HEADERS vtkLabOBJImporter.h
+  NOWRAP_HEADERS LabObjPart.h)
+# The parser's and the map loader's headers (private/) are not installed.
+vtk_module_include(LabLight::Import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)
+# tinyobjloader only reads MTL files inside the module: none of its headers is installed.
+vtk_module_link(LabLight::Import PRIVATE tinyobjloader::tinyobjloader)

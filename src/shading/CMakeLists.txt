@@ -1,0 +1,25 @@
+# The lab's GLSL, embedded as C strings so that a shader edit needs no C++ change.
+set(lablight_shader_sources)
+foreach(shader LabLightingDec LabLightingImpl)
+  vtk_encode_string(INPUT ${PROJECT_SOURCE_DIR}/shaders/${shader}.glsl
+    HEADER_OUTPUT header SOURCE_OUTPUT source)
+  list(APPEND lablight_shader_sources ${source})
+endforeach()
+
+vtk_module_add_module(LabLight::Shading
+  SOURCES
+    LabAttachedShading.cxx
+    LabAttenuation.cxx
+    LabLights.cxx
+    LabShading.cxx
+    LabShadingModel.cxx
+    vtkLabLight.cxx
+    vtkLabPolyDataMapper.cxx
+    vtkLabShading.cxx
+    private/LabLightRig.cxx
+    private/LabShaderCode.cxx
+    ${lablight_shader_sources}
+  HEADERS vtkLabLight.h vtkLabPolyDataMapper.h vtkLabShading.h
+  NOWRAP_HEADERS LabAttenuation.h LabLights.h LabShading.h LabShadingModel.h)
+# The light rig and the GLSL glue (private/) are not installed.
+vtk_module_include(LabLight::Shading PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)

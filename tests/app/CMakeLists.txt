@@ -1,0 +1,36 @@
+# The application: scene files, the command line, importing through lablight, the scene
+# builder, the viewer's keys, and every scene of data/scenes against its baseline.
+lablight_add_test_program(test_scene test_scene.cxx)
+target_link_libraries(test_scene PRIVATE LabLightApp)
+add_test(NAME test_scene COMMAND test_scene)
+
+lablight_add_test_program(test_lablight_import test_lablight_import.cxx)
+add_dependencies(test_lablight_import lablight)
+add_test(NAME test_lablight_import COMMAND test_lablight_import)
+
+lablight_add_test_program(test_lablight_app test_lablight_app.cxx)
+add_dependencies(test_lablight_app lablight)
+add_test(NAME test_lablight_app COMMAND test_lablight_app)
+
+lablight_add_test_program(test_scene_builder test_scene_builder.cxx)
+target_link_libraries(test_scene_builder PRIVATE LabLightApp)
+add_test(NAME test_scene_builder COMMAND test_scene_builder)
+set_tests_properties(test_scene_builder PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
+# The interactive keys, on an X window under Xvfb.
+lablight_add_test_program(test_viewer_keys test_viewer_keys.cxx)
+target_link_libraries(test_viewer_keys PRIVATE LabLightApp)
+add_test(NAME test_viewer_keys COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:test_viewer_keys>)
+set_tests_properties(test_viewer_keys PROPERTIES RESOURCE_LOCK xvfb)
+
+# Every scene in data/scenes renders headless and matches its baseline (lablight --reference;
+# a missing baseline is written there and the test fails until it is looked at and kept).
+file(GLOB lablight_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenes/*.json)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/tests/out/scenes)
+foreach(scene ${lablight_scenes})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME scene.${name} COMMAND lablight ${scene} --backend egl --resolution 640,360
+    --output ${PROJECT_BINARY_DIR}/tests/out/scenes/${name}.png
+    --reference ${PROJECT_SOURCE_DIR}/tests/baselines/scenes/${name}.png)
+  set_tests_properties(scene.${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()

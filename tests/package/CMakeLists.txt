@@ -1,0 +1,17 @@
+# The Python module from the build tree, on the two headless backends, DISPLAY unset.
+foreach(backend egl osmesa)
+  set(environment PYTHONPATH=${PROJECT_BINARY_DIR}/${LABLIGHT_PYTHON_DESTINATION}
+    LABLIGHT_TEST_BACKEND=${backend})
+  if(backend STREQUAL "osmesa")
+    list(APPEND environment LD_PRELOAD=libOSMesa.so.8)
+  endif()
+  add_test(NAME test_python.${backend}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py ${PROJECT_BINARY_DIR}/tests)
+  set_tests_properties(test_python.${backend} PROPERTIES
+    ENVIRONMENT "${environment}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+endforeach()
+
+# cmake --install into a staging folder, examples/embed built and run against it (its own
+# CMake project, outside this build), and the staged Python module tested.
+add_test(NAME test_embed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_embed.sh ${PROJECT_SOURCE_DIR}
+  ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/tests/embed ${Python3_EXECUTABLE} ${LABLIGHT_PYTHON_DESTINATION})
