@@ -112,9 +112,13 @@ int main(int argc, char** argv)
   {
     const std::string suffix = "/round:" + std::to_string(round);
     benchmark::RegisterBenchmark(("vtkLabOBJImporter" + suffix).c_str(), importBenchmark<vtkLabOBJImporter>)
-      ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+      ->UseManualTime()
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("vtkOBJImporter" + suffix).c_str(), importBenchmark<vtkOBJImporter>)
-      ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+      ->UseManualTime()
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -58,7 +58,7 @@ int main(int argc, char** argv)
   {
     auto light = sceneLight(x, 8, 14, r, 0.6, b);
     light->SetPositional(true);
-    light->SetConeAngle(180); // >= 90: a point light, shining every way
+    light->SetConeAngle(180);                        // >= 90: a point light, shining every way
     light->SetAttenuationValues(1.0, 0.022, 0.0019); // Ogre3D's row for a range of 200
     renderer->AddLight(light);
   }

@@ -5,8 +5,8 @@
 #include "LabOptions.h"
 #include "LabReference.h"
 #include "LabRender.h"
-#include "LabSnapshot.h"
 #include "LabSceneBuilder.h"
+#include "LabSnapshot.h"
 #include "LabViewer.h"
 #include "vtkLabInteractorStyle.h"
 #include "vtkLabOutputWindow.h"
@@ -65,7 +65,8 @@ Progress loadProgress(bool quiet)
     return {};
   }
   const auto start = std::chrono::steady_clock::now();
-  return [start, last = start](size_t placed, size_t total) mutable {
+  return [start, last = start](size_t placed, size_t total) mutable
+  {
     const auto now = std::chrono::steady_clock::now();
     const bool late = now - start >= std::chrono::milliseconds(500);
     const bool done = placed == total;
@@ -98,8 +99,9 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
   {
     const std::string why = writePngFile(options.reference, image);
     return why.empty() ? fail(exitcode::referenceMismatch,
-                           options.reference + ": no baseline; the render was written there: look at it, "
-                                               "and keep it if it is right")
+                           options.reference +
+                             ": no baseline; the render was written there: look at it, "
+                             "and keep it if it is right")
                        : fail(exitcode::badInput, why);
   }
   if (comparison.unreadable)
@@ -129,8 +131,9 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
   {
     return fail(exitcode::badInput, why);
   }
-  return fail(exitcode::referenceMismatch, options.reference + ": the render differs (error " +
-      std::to_string(comparison.error) + "); wrote " + render + " and " + difference);
+  return fail(exitcode::referenceMismatch,
+    options.reference + ": the render differs (error " + std::to_string(comparison.error) + "); wrote " + render +
+      " and " + difference);
 }
 }
 
@@ -145,8 +148,8 @@ int main(int argc, char** argv)
   const bool onScreen = options.output.empty() && options.reference.empty();
   if (onScreen && !(options.backend == Backend::Auto || options.backend == Backend::X))
   {
-    return fail(exitcode::badUsage,
-      std::string("--backend ") + backendName(options.backend) + " is headless: give --output");
+    return fail(
+      exitcode::badUsage, std::string("--backend ") + backendName(options.backend) + " is headless: give --output");
   }
   if (onScreen && !displayReachable())
   {
@@ -196,7 +199,8 @@ int main(int argc, char** argv)
   {
     return fail(exitcode::badInput, e.what());
   }
-  LabViewer viewer(renderer, built, scene.camera, *parseShadingModel(scene.shading.value_or("blinn-phong")), !options.noMaps);
+  LabViewer viewer(
+    renderer, built, scene.camera, *parseShadingModel(scene.shading.value_or("blinn-phong")), !options.noMaps);
 
   if (!onScreen)
   {

@@ -46,7 +46,8 @@ namespace
 // probe connection can make a lone Xvfb reset just as VTK opens its own.
 Display* sharedDisplay()
 {
-  static Display* const display = [] {
+  static Display* const display = []
+  {
     const char* name = std::getenv("DISPLAY");
     return name && *name ? XOpenDisplay(name) : nullptr;
   }();
@@ -81,8 +82,7 @@ RenderWindowStart startX(bool onScreen)
   if (!displayReachable())
   {
     const char* name = std::getenv("DISPLAY");
-    start.error = name && *name ? std::string("cannot open display '") + name + "'"
-                                : std::string("DISPLAY is not set");
+    start.error = name && *name ? std::string("cannot open display '") + name + "'" : std::string("DISPLAY is not set");
     return start;
   }
   start.window = vtkSmartPointer<vtkRenderWindow>::New();

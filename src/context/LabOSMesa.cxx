@@ -46,6 +46,5 @@ std::string lablight::restartWithOSMesa(char** argv)
   setenv("LD_PRELOAD", preload.c_str(), 1);
   setenv(restartedMarker, "1", 1);
   execv("/proc/self/exe", argv);
-  return std::string("restarting with ") + osmesaLibrary + " preloaded failed: " +
-    std::strerror(errno);
+  return std::string("restarting with ") + osmesaLibrary + " preloaded failed: " + std::strerror(errno);
 }

@@ -31,23 +31,21 @@ bool hasExtension(const char* list, const char* name)
 EGLDisplay openDisplay()
 {
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-    eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto getPlatformDisplay =
+    reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!getPlatformDisplay)
   {
     return EGL_NO_DISPLAY;
   }
   if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless"))
   {
-    EGLDisplay display =
-      getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr))
     {
       return display;
     }
   }
-  auto queryDevices =
-    reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
   EGLDeviceEXT device = nullptr;
   EGLint count = 0;
   if (queryDevices && queryDevices(1, &device, &count) && count > 0)
@@ -85,9 +83,8 @@ bool vtkLabEGLRenderWindow::CreateContext(std::string& why)
     why = eglError("eglBindAPI(EGL_OPENGL_API)");
     return false;
   }
-  const EGLint configAttributes[] = { EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8,
-    EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24,
-    EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE };
+  const EGLint configAttributes[] = { EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
+    EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE };
   EGLConfig config = nullptr;
   EGLint configCount = 0;
   if (!eglChooseConfig(display, configAttributes, &config, 1, &configCount) || configCount < 1)
@@ -102,8 +99,8 @@ bool vtkLabEGLRenderWindow::CreateContext(std::string& why)
     why = eglError("eglCreatePbufferSurface");
     return false;
   }
-  const EGLint contextAttributes[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION,
-    2, EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
+  const EGLint contextAttributes[] = { EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
+    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
   this->Context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
   if (this->Context == EGL_NO_CONTEXT)
   {
@@ -140,18 +137,14 @@ bool vtkLabEGLRenderWindow::MakeContextCurrent()
   using CurrentContext = void* (*)();
   using CurrentDisplay = void* (*)();
   using MakeCurrent = int (*)(void*, unsigned long, void*);
-  static const auto glxContext =
-    reinterpret_cast<CurrentContext>(dlsym(RTLD_DEFAULT, "glXGetCurrentContext"));
-  static const auto glxDisplay =
-    reinterpret_cast<CurrentDisplay>(dlsym(RTLD_DEFAULT, "glXGetCurrentDisplay"));
-  static const auto glxMakeCurrent =
-    reinterpret_cast<MakeCurrent>(dlsym(RTLD_DEFAULT, "glXMakeCurrent"));
+  static const auto glxContext = reinterpret_cast<CurrentContext>(dlsym(RTLD_DEFAULT, "glXGetCurrentContext"));
+  static const auto glxDisplay = reinterpret_cast<CurrentDisplay>(dlsym(RTLD_DEFAULT, "glXGetCurrentDisplay"));
+  static const auto glxMakeCurrent = reinterpret_cast<MakeCurrent>(dlsym(RTLD_DEFAULT, "glXMakeCurrent"));
   if (glxContext && glxDisplay && glxMakeCurrent && glxContext())
   {
     glxMakeCurrent(glxDisplay(), 0, nullptr);
   }
-  return eglBindAPI(EGL_OPENGL_API) &&
-    eglMakeCurrent(this->Display, this->Surface, this->Surface, this->Context);
+  return eglBindAPI(EGL_OPENGL_API) && eglMakeCurrent(this->Display, this->Surface, this->Surface, this->Context);
 }
 
 void vtkLabEGLRenderWindow::ReleaseContext()

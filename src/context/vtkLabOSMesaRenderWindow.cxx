@@ -23,14 +23,10 @@ struct OSMesaFunctions
 
   OSMesaFunctions()
   {
-    createContext = reinterpret_cast<decltype(createContext)>(
-      dlsym(RTLD_DEFAULT, "OSMesaCreateContextAttribs"));
-    destroyContext =
-      reinterpret_cast<decltype(destroyContext)>(dlsym(RTLD_DEFAULT, "OSMesaDestroyContext"));
-    makeCurrent =
-      reinterpret_cast<decltype(makeCurrent)>(dlsym(RTLD_DEFAULT, "OSMesaMakeCurrent"));
-    currentContext = reinterpret_cast<decltype(currentContext)>(
-      dlsym(RTLD_DEFAULT, "OSMesaGetCurrentContext"));
+    createContext = reinterpret_cast<decltype(createContext)>(dlsym(RTLD_DEFAULT, "OSMesaCreateContextAttribs"));
+    destroyContext = reinterpret_cast<decltype(destroyContext)>(dlsym(RTLD_DEFAULT, "OSMesaDestroyContext"));
+    makeCurrent = reinterpret_cast<decltype(makeCurrent)>(dlsym(RTLD_DEFAULT, "OSMesaMakeCurrent"));
+    currentContext = reinterpret_cast<decltype(currentContext)>(dlsym(RTLD_DEFAULT, "OSMesaGetCurrentContext"));
   }
   bool complete() const { return createContext && destroyContext && makeCurrent && currentContext; }
 };
@@ -59,9 +55,8 @@ bool vtkLabOSMesaRenderWindow::CreateContext(std::string& why)
       " is not preloaded (start the program with LD_PRELOAD=" + lablight::osmesaLibrary + ")";
     return false;
   }
-  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-    OSMESA_STENCIL_BITS, 8, OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-    OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
+  const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8, OSMESA_PROFILE,
+    OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
   this->Context = osmesa().createContext(attributes, nullptr);
   if (!this->Context)
   {
@@ -95,8 +90,8 @@ void vtkLabOSMesaRenderWindow::ResizeContext(int width, int height)
 
 bool vtkLabOSMesaRenderWindow::Bind()
 {
-  return osmesa().makeCurrent(static_cast<OSMesaContext>(this->Context), this->Buffer.data(),
-    GL_UNSIGNED_BYTE, this->BufferSize[0], this->BufferSize[1]);
+  return osmesa().makeCurrent(static_cast<OSMesaContext>(this->Context), this->Buffer.data(), GL_UNSIGNED_BYTE,
+    this->BufferSize[0], this->BufferSize[1]);
 }
 
 bool vtkLabOSMesaRenderWindow::MakeContextCurrent()

@@ -32,7 +32,7 @@ private:
 
   bool Bind();
 
-  void* Context = nullptr;            // OSMesaContext
+  void* Context = nullptr;           // OSMesaContext
   std::vector<unsigned char> Buffer; // OSMesa's colour buffer, RGBA8
   int BufferSize[2] = { 0, 0 };
 };

@@ -1,9 +1,9 @@
 #include "vtkLabOBJImporter.h"
 
 #include "LabMapCache.h"
+#include "LabMappedFile.h"
 #include "LabMtl.h"
 #include "LabObjMesh.h"
-#include "LabMappedFile.h"
 
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
@@ -44,8 +44,8 @@ fs::path findMtllib(const std::string& written, const fs::path& folder)
 
 struct MapSlot
 {
-  const char* key;                 // how MTL files write it
-  const char* sampler;             // the property texture name
+  const char* key;     // how MTL files write it
+  const char* sampler; // the property texture name
   std::string tinyobj::material_t::*file;
   tinyobj::texture_option_t tinyobj::material_t::*options;
 };
@@ -79,7 +79,7 @@ public:
     property->SetMaterialName(values.name.c_str());
     property->SetDiffuseColor(values.diffuse[0], values.diffuse[1], values.diffuse[2]);
     property->SetSpecularColor(values.specular[0], values.specular[1], values.specular[2]);
-    property->SetSpecular(1.0); // VTK's default 0 would scale Ks away
+    property->SetSpecular(1.0);                   // VTK's default 0 would scale Ks away
     property->SetSpecularPower(values.shininess); // as written: the lab's shader clamps it
     property->SetOpacity(values.dissolve);
     property->SetEmissiveFactor(values.emission[0], values.emission[1], values.emission[2]);
@@ -147,7 +147,8 @@ int vtkLabOBJImporter::ImportBegin()
   Diagnostics report;
   const fs::path model(this->FileName ? this->FileName : "");
   report.setFile(model.filename().string());
-  const auto finish = [&]() {
+  const auto finish = [&]()
+  {
     this->ErrorMessage = report.errorLine();
     this->Warnings = report.warnings();
     this->Details = report.details();
@@ -225,7 +226,8 @@ int vtkLabOBJImporter::ImportBegin()
   }
   if (this->Actors.empty())
   {
-    report.error(0, data.elementEnd.empty() && data.numberOfPositions() == 0
+    report.error(0,
+      data.elementEnd.empty() && data.numberOfPositions() == 0
         ? "no vertices, faces, lines or points to import"
         : "nothing could be imported: every element was skipped");
   }

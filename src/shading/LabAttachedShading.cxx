@@ -80,8 +80,8 @@ private:
     const std::string declarations = lit
       ? lablight::lightingDeclarations(this->Model, this->Maps(), int(rig.directional.size()), int(rig.point.size()))
       : std::string();
-    const std::string implementation = lit ? lablight::lightingImplementation()
-                                           : "  gl_FragData[0] = vec4(0.0, 0.0, 0.0, opacity);\n";
+    const std::string implementation =
+      lit ? lablight::lightingImplementation() : "  gl_FragData[0] = vec4(0.0, 0.0, 0.0, opacity);\n";
     this->Lit = lit;
     if (this->Replaced && declarations == this->Declarations)
     {

@@ -27,8 +27,8 @@ vtkSmartPointer<vtkLabLight> makeDirectionalLight(
   return light;
 }
 
-vtkSmartPointer<vtkLabLight> makePointLight(const Vec3& position, const Attenuation& attenuation,
-  const Vec3& colour, double ambient, double specular)
+vtkSmartPointer<vtkLabLight> makePointLight(
+  const Vec3& position, const Attenuation& attenuation, const Vec3& colour, double ambient, double specular)
 {
   auto light = makeLight(colour, ambient, specular);
   light->SetLightTypeToSceneLight();

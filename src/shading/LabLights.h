@@ -20,8 +20,7 @@ constexpr int maxPointLights = 32;
 
 /// A scene light infinitely far away, travelling along `direction` (world space).
 vtkSmartPointer<vtkLabLight> makeDirectionalLight(const Vec3& direction, const Vec3& colour = { 1, 1, 1 },
-  double ambient = vtkLabLight::DefaultAmbientStrength,
-  double specular = vtkLabLight::DefaultSpecularStrength);
+  double ambient = vtkLabLight::DefaultAmbientStrength, double specular = vtkLabLight::DefaultSpecularStrength);
 
 /// A scene point light at `position` (world space), fading with distance.
 vtkSmartPointer<vtkLabLight> makePointLight(const Vec3& position, const Attenuation& attenuation,
@@ -30,8 +29,7 @@ vtkSmartPointer<vtkLabLight> makePointLight(const Vec3& position, const Attenuat
 
 /// A directional light that follows the camera, shining along the view direction.
 vtkSmartPointer<vtkLabLight> makeHeadlight(const Vec3& colour = { 1, 1, 1 },
-  double ambient = vtkLabLight::DefaultAmbientStrength,
-  double specular = vtkLabLight::DefaultSpecularStrength);
+  double ambient = vtkLabLight::DefaultAmbientStrength, double specular = vtkLabLight::DefaultSpecularStrength);
 }
 
 #endif

@@ -19,8 +19,7 @@ vtkOpenGLPolyDataMapper* plainMapper(vtkMapper* mapper)
 {
   // Subclasses (composite, glyph mappers) draw differently and are left as they are.
   auto* plain = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
-  return plain && std::strcmp(plain->GetClassName(), "vtkOpenGLPolyDataMapper") == 0 ? plain
-                                                                                      : nullptr;
+  return plain && std::strcmp(plain->GetClassName(), "vtkOpenGLPolyDataMapper") == 0 ? plain : nullptr;
 }
 
 vtkSmartPointer<vtkLabPolyDataMapper> labReplacement(vtkOpenGLPolyDataMapper* plain, ShadingModel model)

@@ -75,8 +75,7 @@ bool vtkLabPolyDataMapper::LabShades(vtkOpenGLHelper& cellBO, vtkActor* actor)
     (isSurface(cellBO) || this->Internals->RendererLightComplexity[&cellBO] > 0);
 }
 
-bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
 {
   auto& info = this->PrimitiveInfo[&cellBO];
   auto asked = this->Internals->RendererLightComplexity.find(&cellBO);
@@ -146,8 +145,7 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
 }
 
-void vtkLabPolyDataMapper::SetLightingShaderParameters(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+void vtkLabPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
 {
   if (!this->LabShades(cellBO, actor))
   {

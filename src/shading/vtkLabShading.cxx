@@ -10,8 +10,7 @@ namespace
 {
 lablight::ShadingModel modelOf(int model)
 {
-  return model == vtkLabShading::Phong ? lablight::ShadingModel::Phong
-                                       : lablight::ShadingModel::BlinnPhong;
+  return model == vtkLabShading::Phong ? lablight::ShadingModel::Phong : lablight::ShadingModel::BlinnPhong;
 }
 }
 

@@ -82,7 +82,8 @@ TEST(App, OptionsChangeTheImage)
     EXPECT_GT(labtest::fractionDifferent(plain, changed, 8), 0.01) << change[0] << " changed nothing";
   }
   // The red directional light of --light replaced the scene's white point light.
-  const labtest::Image red = render("red.png", { scene, "--light", "dir:0,-1,-1:color=1,0,0", "--background", "0,0,0" });
+  const labtest::Image red =
+    render("red.png", { scene, "--light", "dir:0,-1,-1:color=1,0,0", "--background", "0,0,0" });
   double green = 0;
   double redSum = 0;
   for (size_t i = 0; i < red.rgb.size(); i += 3)
@@ -95,8 +96,9 @@ TEST(App, OptionsChangeTheImage)
 
 TEST(App, AViewUpAlongTheLineOfSightStillShowsTheScene)
 {
-  const labtest::Image top = render("top.png", { scenes + "lab-flat.json", "--camera-position", "0,10,0",
-    "--camera-focal-point", "0,0,0", "--camera-view-up", "0,1,0" });
+  const labtest::Image top = render("top.png",
+    { scenes + "lab-flat.json", "--camera-position", "0,10,0", "--camera-focal-point", "0,0,0", "--camera-view-up",
+      "0,1,0" });
   EXPECT_GT(labtest::luminanceDeviation(top), 10.0) << "a camera with no up draws nothing";
 }
 
@@ -105,11 +107,14 @@ TEST(App, BadOptionsAreOneLineAndExitTwo)
   expectFailure({ "--shading", "gouraud" }, 2, "--shading: unknown model 'gouraud' (expected blinn-phong or phong)");
   expectFailure({ "--background", "2,0,0" }, 2, "--background: each component must be between 0 and 1, got '2,0,0'");
   expectFailure({ "--background", "red" }, 2, "--background: expected three numbers X,Y,Z, got 'red'");
-  expectFailure({ "--light", "point:1,2" }, 2, "--light 'point:1,2': position: expected three numbers X,Y,Z, got '1,2'");
-  expectFailure({ "--light", "spot:0,0,0" }, 2, "--light 'spot:0,0,0': unknown light type 'spot' (expected dir or point)");
+  expectFailure(
+    { "--light", "point:1,2" }, 2, "--light 'point:1,2': position: expected three numbers X,Y,Z, got '1,2'");
+  expectFailure(
+    { "--light", "spot:0,0,0" }, 2, "--light 'spot:0,0,0': unknown light type 'spot' (expected dir or point)");
   expectFailure({ "--camera-position", "1,2" }, 2, "--camera-position: expected three numbers X,Y,Z, got '1,2'");
   expectFailure({ "--camera-view-up", "0,0,0" }, 2, "--camera-view-up: a direction cannot be zero");
-  expectFailure({ "--camera-view-angle", "200" }, 2, "--camera-view-angle: expected degrees between 0 and 180, got '200'");
+  expectFailure(
+    { "--camera-view-angle", "200" }, 2, "--camera-view-angle: expected degrees between 0 and 180, got '200'");
   expectFailure({ "--reference-threshold", "-1", "--reference", out("ref.png") }, 2,
     "--reference-threshold: expected a number of at least 0");
   expectFailure({ "--verbose", "--quiet" }, 2, "--verbose and --quiet: give one of them");
@@ -158,8 +163,8 @@ TEST(App, ReferenceMatchesMismatchesAndMakesNewBaselines)
   fs::remove(baseline);
   labtest::Run missing = runHeadless({ scene, "--reference", baseline });
   EXPECT_EQ(missing.exitCode, 4);
-  EXPECT_EQ(missing.err, "lablight: " + baseline +
-      ": no baseline; the render was written there: look at it, and keep it if it is right\n");
+  EXPECT_EQ(missing.err,
+    "lablight: " + baseline + ": no baseline; the render was written there: look at it, and keep it if it is right\n");
   ASSERT_TRUE(fs::exists(baseline));
 
   labtest::Run same = runHeadless({ scene, "--reference", baseline });
@@ -168,7 +173,8 @@ TEST(App, ReferenceMatchesMismatchesAndMakesNewBaselines)
 
   const std::string render = out("different.png");
   const std::string diff = out("different.diff.png");
-  labtest::Run different = runHeadless({ scene, "--reference", baseline, "--output", render, "--background", "0.6,0.2,0.2" });
+  labtest::Run different =
+    runHeadless({ scene, "--reference", baseline, "--output", render, "--background", "0.6,0.2,0.2" });
   EXPECT_EQ(different.exitCode, 4);
   EXPECT_NE(different.out.find("MISMATCH"), std::string::npos) << different.out;
   EXPECT_NE(different.err.find("wrote " + render + " and " + diff), std::string::npos) << different.err;

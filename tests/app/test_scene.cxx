@@ -119,15 +119,20 @@ TEST_F(SceneFile, EveryMistakeNamesTheFileAndTheKeyPath)
     { R"({"lights": [{"position": [0,0,0]}]})", "lights[0].type: missing key" },
     { R"({"lights": [{"type": "point"}]})", "lights[0].position: missing key" },
     { R"({"lights": [{"type": "point", "position": [0,0]}]})", "lights[0].position: expected 3 numbers, got 2" },
-    { R"({"lights": [{"type": "point", "position": [0,"a",0]}]})", "lights[0].position[1]: expected a number, got string" },
-    { R"({"lights": [{"type": "point", "position": [0,0,0], "ambient": 2}]})", "lights[0].ambient: 2 is out of range [0, 1]" },
-    { R"({"lights": [{"type": "point", "position": [0,0,0], "specular": -0.5}]})", "lights[0].specular: -0.5 is out of range [0, 1]" },
-    { R"({"lights": [{"type": "point", "position": [0,0,0], "range": 0}]})", "lights[0].range: 0 is out of range [1e-06, 1e+09]" },
+    { R"({"lights": [{"type": "point", "position": [0,"a",0]}]})",
+      "lights[0].position[1]: expected a number, got string" },
+    { R"({"lights": [{"type": "point", "position": [0,0,0], "ambient": 2}]})",
+      "lights[0].ambient: 2 is out of range [0, 1]" },
+    { R"({"lights": [{"type": "point", "position": [0,0,0], "specular": -0.5}]})",
+      "lights[0].specular: -0.5 is out of range [0, 1]" },
+    { R"({"lights": [{"type": "point", "position": [0,0,0], "range": 0}]})",
+      "lights[0].range: 0 is out of range [1e-06, 1e+09]" },
     { R"({"lights": [{"type": "point", "position": [0,0,0], "range": 5, "attenuation": [1,0,0]}]})",
       "lights[0].attenuation: give range or attenuation, not both" },
     { R"({"lights": [{"type": "point", "position": [0,0,0], "attenuation": [0,1,0]}]})",
       "lights[0].attenuation: Kc must be above 0 (the light would divide by zero)" },
-    { R"({"lights": [{"type": "directional", "direction": [0,0,0]}]})", "lights[0].direction: a direction cannot be zero" },
+    { R"({"lights": [{"type": "directional", "direction": [0,0,0]}]})",
+      "lights[0].direction: a direction cannot be zero" },
     { R"({"lights": [{"type": "point", "position": [0,0,0], "follow_camera": 1}]})",
       "lights[0].follow_camera: expected true or false, got number" },
     { R"({"lights": {"type": "point"}})", "lights: expected an array, got object" },
@@ -141,7 +146,8 @@ TEST_F(SceneFile, EveryMistakeNamesTheFileAndTheKeyPath)
     { R"({"shading": "gouraud"})", "shading: unknown value 'gouraud' (expected blinn-phong, phong)" },
     { R"({"version": 2})", "version: unsupported version (this lablight reads version 1)" },
     { R"({"objects": [{"model": "../models/nope.obj"}]})", "objects[0].model: no such file '../models/nope.obj'" },
-    { R"({"objects": [{"model": "../models/crate.obj", "scale": 0}]})", "objects[0].scale: 0 is out of range [1e-09, 1e+09]" },
+    { R"({"objects": [{"model": "../models/crate.obj", "scale": 0}]})",
+      "objects[0].scale: 0 is out of range [1e-09, 1e+09]" },
     { R"({"objects": [{"model": "../models/crate.obj", "colour": 1}]})", "objects[0].colour: unknown key" },
     { R"({"objects": [{"scatter": {"model": "../models/crate.obj", "count": 3.5, "min": [0,0,0], "max": [1,1,1]}}]})",
       "objects[0].scatter.count: expected a whole number, got 3.5" },
@@ -160,9 +166,11 @@ TEST_F(SceneFile, EveryMistakeNamesTheFileAndTheKeyPath)
 TEST_F(SceneFile, SyntaxErrorsNameTheLine)
 {
   EXPECT_EQ(this->error("{\n  \"version\": 1,\n  \"lights\": [,]\n}"),
-    this->path() + ": line 3, column 14: syntax error while parsing value - unexpected ','; "
-                   "expected '[', '{', or a literal");
-  EXPECT_EQ(this->error(""), this->path() +
+    this->path() +
+      ": line 3, column 14: syntax error while parsing value - unexpected ','; "
+      "expected '[', '{', or a literal");
+  EXPECT_EQ(this->error(""),
+    this->path() +
       ": line 1, column 1: syntax error while parsing value - unexpected end of input; "
       "expected '[', '{', or a literal");
 }
@@ -233,7 +241,8 @@ TEST(Numbers, ExactlyTheCountAsked)
   EXPECT_EQ(*lablight::parseNumbers("1,-2.5,3e2", 3), (std::vector<double>{ 1, -2.5, 300 }));
   EXPECT_FALSE(lablight::parseNumbers("1,2", 3));
   EXPECT_FALSE(lablight::parseNumbers("1,2,3,", 3));
-  EXPECT_EQ(*lablight::parseNumbers("1, 2,3", 3), (std::vector<double>{ 1, 2, 3 })) << "spaces before a number are fine";
+  EXPECT_EQ(*lablight::parseNumbers("1, 2,3", 3), (std::vector<double>{ 1, 2, 3 }))
+    << "spaces before a number are fine";
   EXPECT_FALSE(lablight::parseNumbers("1,2,nan", 3));
   EXPECT_FALSE(lablight::parseNumbers("1,2,3x", 3));
 }

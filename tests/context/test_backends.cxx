@@ -59,8 +59,8 @@ TEST(Backends, AllThreeAgreeOnTheDefaultImage)
 TEST(Backends, AutoWithoutDisplayRendersHeadless)
 {
   const std::string png = output("auto.png");
-  labtest::Run run = runLablight({ model, "--output", png, "--resolution", "320,200" },
-    { { "DISPLAY", std::nullopt } });
+  labtest::Run run =
+    runLablight({ model, "--output", png, "--resolution", "320,200" }, { { "DISPLAY", std::nullopt } });
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const labtest::Image image = labtest::readPng(png);
   EXPECT_EQ(image.width, 320);
@@ -93,12 +93,10 @@ TEST(Backends, UnknownBackendIsABadOption)
 TEST(Backends, XWithoutDisplayFailsCleanly)
 {
   const std::string png = output("no-x.png");
-  labtest::Run unset = runLablight({ model, "--output", png, "--backend", "x" },
-    { { "DISPLAY", std::nullopt } });
+  labtest::Run unset = runLablight({ model, "--output", png, "--backend", "x" }, { { "DISPLAY", std::nullopt } });
   EXPECT_EQ(unset.exitCode, 3);
   EXPECT_EQ(unset.err, "lablight: x: DISPLAY is not set\n");
-  labtest::Run unreachable = runLablight({ model, "--output", png, "--backend", "x" },
-    { { "DISPLAY", ":987" } });
+  labtest::Run unreachable = runLablight({ model, "--output", png, "--backend", "x" }, { { "DISPLAY", ":987" } });
   EXPECT_EQ(unreachable.exitCode, 3);
   EXPECT_EQ(unreachable.err, "lablight: x: cannot open display ':987'\n");
   EXPECT_FALSE(fs::exists(png));

@@ -32,7 +32,8 @@ protected:
   void SetUp() override
   {
     const auto* test = testing::UnitTest::GetInstance()->current_test_info();
-    this->Folder = fs::temp_directory_path() / (std::string("lablight-") + test->name() + "-" + std::to_string(::getpid()));
+    this->Folder =
+      fs::temp_directory_path() / (std::string("lablight-") + test->name() + "-" + std::to_string(::getpid()));
     fs::remove_all(this->Folder);
     fs::create_directories(this->Folder);
   }
@@ -74,9 +75,11 @@ std::array<double, 3> colour(const double* c)
 
 TEST_F(ObjImporter, MtlValuesGoOntoTheProperty)
 {
-  this->write("m.mtl", "newmtl shiny\nKa 1 1 1\nKd 0.5 0.25 0.125\nKs 0.1 0.2 0.3\nNs 1.0e+02\nd 0.5\nKe 0.1 0 0\n"
-                       "Ni 1.5\nillum 2\nKm 7\nnewmtl plain\nKd 0.2 0.2 0.2\n");
-  auto importer = this->importText(std::string("mtllib m.mtl\n") + square + "usemtl shiny\nf 1 2 3\nusemtl plain\nf 1 3 4\n");
+  this->write("m.mtl",
+    "newmtl shiny\nKa 1 1 1\nKd 0.5 0.25 0.125\nKs 0.1 0.2 0.3\nNs 1.0e+02\nd 0.5\nKe 0.1 0 0\n"
+    "Ni 1.5\nillum 2\nKm 7\nnewmtl plain\nKd 0.2 0.2 0.2\n");
+  auto importer =
+    this->importText(std::string("mtllib m.mtl\n") + square + "usemtl shiny\nf 1 2 3\nusemtl plain\nf 1 3 4\n");
   ASSERT_EQ(importer->GetErrorMessage(), "");
   ASSERT_EQ(importer->GetImportedActors().size(), 2u);
   vtkProperty* shiny = labtest::propertyOf(importer, 0);
@@ -119,7 +122,8 @@ TEST_F(ObjImporter, MissingMtlIsAWarning)
   auto importer = this->importText(std::string("mtllib gone.mtl\n") + square + "f 1 2 3\n");
   EXPECT_EQ(importer->GetErrorMessage(), "");
   EXPECT_EQ(importer->GetImportedActors().size(), 1u);
-  EXPECT_EQ(importer->GetWarnings(), std::vector<std::string>{ "model.obj: line 1: MTL file 'gone.mtl' not found; default material" });
+  EXPECT_EQ(importer->GetWarnings(),
+    std::vector<std::string>{ "model.obj: line 1: MTL file 'gone.mtl' not found; default material" });
 }
 
 TEST_F(ObjImporter, EveryMtllibIsReadAndSetFileNameMTLOverrides)
@@ -127,8 +131,8 @@ TEST_F(ObjImporter, EveryMtllibIsReadAndSetFileNameMTLOverrides)
   this->write("a.mtl", "newmtl a\nKd 1 0 0\n");
   this->write("b b.mtl", "newmtl b\nKd 0 1 0\n");
   this->write("other.mtl", "newmtl a\nKd 0 0 1\nnewmtl b\nKd 0 0 1\n");
-  const std::string obj = this->write("model.obj", std::string("mtllib a.mtl\n") + square +
-      "mtllib b b.mtl\nusemtl a\nf 1 2 3\nusemtl b\nf 1 3 4\n");
+  const std::string obj = this->write(
+    "model.obj", std::string("mtllib a.mtl\n") + square + "mtllib b b.mtl\nusemtl a\nf 1 2 3\nusemtl b\nf 1 3 4\n");
   auto both = labtest::import(obj);
   ASSERT_EQ(both->GetImportedActors().size(), 2u);
   EXPECT_EQ(colour(labtest::propertyOf(both, 0)->GetDiffuseColor()), (std::array<double, 3>{ 1, 0, 0 }));
@@ -151,10 +155,11 @@ TEST_F(ObjImporter, MapsGoUnderTheLabsSamplerNames)
     this->image(name, 200);
   }
   // The last line is a map with no newline: it crashes vtkOBJImporter.
-  this->write("m.mtl", "newmtl m\nmap_Ks ks.png\nmap_Ke ke.png\nbump -bm 0.5 bump.png\nmap_Kd -s 2 3 1 -o 0.5 0.25 0 kd.png");
+  this->write(
+    "m.mtl", "newmtl m\nmap_Ks ks.png\nmap_Ke ke.png\nbump -bm 0.5 bump.png\nmap_Kd -s 2 3 1 -o 0.5 0.25 0 kd.png");
   this->write("n.mtl", "newmtl n\nnorm norm.png\nmap_Kd kd.png\n");
-  auto importer = this->importText(std::string("mtllib m.mtl\nmtllib n.mtl\n") + square +
-      "usemtl m\nf 1/1 2/2 3/3\nusemtl n\nf 1/1 3/3 4/4\n");
+  auto importer = this->importText(
+    std::string("mtllib m.mtl\nmtllib n.mtl\n") + square + "usemtl m\nf 1/1 2/2 3/3\nusemtl n\nf 1/1 3/3 4/4\n");
   ASSERT_EQ(importer->GetImportedActors().size(), 2u) << importer->GetErrorMessage();
   EXPECT_TRUE(importer->GetWarnings().empty()) << labtest::joined(importer->GetWarnings());
   vtkProperty* m = labtest::propertyOf(importer, 0);
@@ -187,7 +192,8 @@ TEST_F(ObjImporter, OneImageSharedByMaterials)
 {
   this->image("shared.png", 10);
   this->write("m.mtl", "newmtl a\nmap_Kd shared.png\nnewmtl b\nmap_Kd shared.png\nmap_Ks shared.png\n");
-  auto importer = this->importText(std::string("mtllib m.mtl\n") + square + "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 1/1 3/3 4/4\n");
+  auto importer =
+    this->importText(std::string("mtllib m.mtl\n") + square + "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 1/1 3/3 4/4\n");
   EXPECT_EQ(labtest::summarize(importer).textures, 1u);
 }
 
@@ -197,8 +203,11 @@ TEST_F(ObjImporter, WindowsPathsSpacesAndCase)
   this->image("elsewhere/far.png", 60);
   this->write("m.mtl", "newmtl win\nmap_Kd .\\maps\\wood grain.png\nnewmtl far\nmap_Kd far.png\n");
   vtkNew<vtkLabOBJImporter> importer;
-  importer->SetFileName(this->write("model.obj", std::string("mtllib m.mtl\n") + square +
-    "usemtl win\nf 1/1 2/2 3/3\nusemtl far\nf 1/1 3/3 4/4\n").c_str());
+  importer->SetFileName(
+    this
+      ->write(
+        "model.obj", std::string("mtllib m.mtl\n") + square + "usemtl win\nf 1/1 2/2 3/3\nusemtl far\nf 1/1 3/3 4/4\n")
+      .c_str());
   importer->SetTexturePath((this->Folder / "elsewhere").c_str());
   importer->Update();
   ASSERT_EQ(importer->GetImportedActors().size(), 2u);
@@ -214,9 +223,10 @@ TEST_F(ObjImporter, MissingMapIsOneWarningAndColoursStay)
   this->write("m.mtl", "newmtl m\nKd 0.5 0.5 0.5\nmap_Kd nowhere.png\nmap_Ks bad.png\n");
   auto importer = this->importText(std::string("mtllib m.mtl\n") + square + "usemtl m\nf 1/1 2/2 3/3\n");
   ASSERT_EQ(importer->GetImportedActors().size(), 1u);
-  EXPECT_EQ(importer->GetWarnings(), (std::vector<std::string>{
-    "model.obj: material 'm': map_Kd 'nowhere.png' not found; the material keeps its colours",
-    "model.obj: material 'm': map_Ks 'bad.png' cannot be read as an image; the material keeps its colours" }));
+  EXPECT_EQ(importer->GetWarnings(),
+    (std::vector<std::string>{
+      "model.obj: material 'm': map_Kd 'nowhere.png' not found; the material keeps its colours",
+      "model.obj: material 'm': map_Ks 'bad.png' cannot be read as an image; the material keeps its colours" }));
   EXPECT_EQ(labtest::propertyOf(importer, 0)->GetDiffuseColor()[0], 0.5);
   EXPECT_EQ(labtest::propertyOf(importer, 0)->GetNumberOfTextures(), 0);
 }
@@ -298,15 +308,16 @@ TEST_F(ObjImporter, ObjectAndGroupNamesAreKept)
 
 TEST_F(ObjImporter, BadLinesNameTheFileAndLine)
 {
-  auto importer = this->importText("v 0 0 0\nv 1 nan 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\nf 1 3 9\nf 1 x 3\nvt 0.5\n");
+  auto importer =
+    this->importText("v 0 0 0\nv 1 nan 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\nf 1 3 9\nf 1 x 3\nvt 0.5\n");
   EXPECT_EQ(importer->GetErrorMessage(), "");
   EXPECT_EQ(labtest::summarize(importer).triangles, 1);
-  EXPECT_EQ(importer->GetWarnings(), (std::vector<std::string>{
-    "model.obj: line 2: coordinate is not a finite number",
-    "model.obj: line 5: '2' is an unusable vertex; element skipped",
-    "model.obj: line 7: '9': vertex index 9 is out of range (4 so far); element skipped",
-    "model.obj: line 8: expected v, v/vt, v//vn or v/vt/vn, got 'x'; element skipped",
-    "model.obj: no mtllib: default material" }));
+  EXPECT_EQ(importer->GetWarnings(),
+    (std::vector<std::string>{ "model.obj: line 2: coordinate is not a finite number",
+      "model.obj: line 5: '2' is an unusable vertex; element skipped",
+      "model.obj: line 7: '9': vertex index 9 is out of range (4 so far); element skipped",
+      "model.obj: line 8: expected v, v/vt, v//vn or v/vt/vn, got 'x'; element skipped",
+      "model.obj: no mtllib: default material" }));
 }
 
 TEST_F(ObjImporter, NothingToImportIsOneErrorLine)

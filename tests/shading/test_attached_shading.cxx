@@ -123,6 +123,8 @@ TEST(AttachedShading, NoLightOnIsBlack)
     light->SwitchOff();
   }
   const labtest::Image image = labtest::grab(attached->window);
-  EXPECT_EQ(labtest::maxChannelDifference(image, labtest::Image{ image.width, image.height,
-    std::vector<std::uint8_t>(image.rgb.size(), 0) }), 0) << "ambient is per light: no light, no colour";
+  EXPECT_EQ(labtest::maxChannelDifference(
+              image, labtest::Image{ image.width, image.height, std::vector<std::uint8_t>(image.rgb.size(), 0) }),
+    0)
+    << "ambient is per light: no light, no colour";
 }

@@ -78,9 +78,8 @@ vtkSmartPointer<vtkRenderer> spheresUnderAPointLight(Maps maps, double specular 
       renderer->AddActor(actor);
     }
   }
-  renderer->AddLight(
-    lablight::makePointLight({ 0.0, 3.0, 0.5 }, lablight::attenuationForRange(50).preset.attenuation,
-      { 1, 1, 1 }, 0.2, specular));
+  renderer->AddLight(lablight::makePointLight(
+    { 0.0, 3.0, 0.5 }, lablight::attenuationForRange(50).preset.attenuation, { 1, 1, 1 }, 0.2, specular));
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(0, 8, 12);
   camera->SetFocalPoint(0, 0, 0);
@@ -126,8 +125,8 @@ void expectMatchesBaseline(const std::string& name, const std::vector<vtkSmartPo
 
   const std::string baseline = labtest::sourcePath("tests/baselines/" + name + ".png");
   std::filesystem::create_directories(labtest::binaryPath("test-output"));
-  const std::string output = labtest::binaryPath("test-output/" + name + "." +
-    lablight::backendName(labtest::backendUnderTest()) + ".png");
+  const std::string output =
+    labtest::binaryPath("test-output/" + name + "." + lablight::backendName(labtest::backendUnderTest()) + ".png");
   if (!std::filesystem::exists(baseline))
   {
     labtest::writePng(image, output);

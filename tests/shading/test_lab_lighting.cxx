@@ -144,8 +144,8 @@ labtest::Image render(const Scene& scene)
   }
   for (const WorldDirectional& light : scene.directional)
   {
-    renderer->AddLight(lablight::makeDirectionalLight(
-      vec(light.direction), vec(light.colour), light.ambient, light.specular));
+    renderer->AddLight(
+      lablight::makeDirectionalLight(vec(light.direction), vec(light.colour), light.ambient, light.specular));
   }
   for (const WorldPoint& light : scene.point)
   {
@@ -178,8 +178,8 @@ labref::Lights eyeLights(const Scene& scene, const glm::dmat4& view)
   }
   for (const WorldDirectional& light : scene.directional)
   {
-    lights.directional.push_back({ glm::dvec3(view * glm::dvec4(light.direction, 0.0)),
-      light.colour, light.ambient, light.specular });
+    lights.directional.push_back(
+      { glm::dvec3(view * glm::dvec4(light.direction, 0.0)), light.colour, light.ambient, light.specular });
   }
   for (const WorldPoint& light : scene.point)
   {
@@ -288,15 +288,14 @@ void expectMatchesReference(const Scene& scene)
       worst = std::max(worst, error);
       if (error > tolerance && wrong++ == 0)
       {
-        firstWrong << "pixel (" << x << ", " << y << "): got " << int(got[0]) << " " << int(got[1])
-                   << " " << int(got[2]) << ", expected " << expected[0] << " " << expected[1]
-                   << " " << expected[2];
+        firstWrong << "pixel (" << x << ", " << y << "): got " << int(got[0]) << " " << int(got[1]) << " "
+                   << int(got[2]) << ", expected " << expected[0] << " " << expected[1] << " " << expected[2];
       }
     }
   }
   EXPECT_GE(sampled, 200) << "too few interior pixels sampled";
-  EXPECT_EQ(wrong, 0) << wrong << " of " << sampled << " pixels differ by more than " << tolerance
-                      << "/255 (worst " << worst << "); first " << firstWrong.str();
+  EXPECT_EQ(wrong, 0) << wrong << " of " << sampled << " pixels differ by more than " << tolerance << "/255 (worst "
+                      << worst << "); first " << firstWrong.str();
 }
 
 lablight::Attenuation row(double range)

@@ -17,7 +17,8 @@ glm::dvec3 Checker::texel(const glm::dvec2& uv) const
 
 bool Checker::nearBorder(const glm::dvec2& uv, double margin) const
 {
-  auto near = [&](double t) {
+  auto near = [&](double t)
+  {
     const double cell = t * cells;
     return std::abs(cell - std::round(cell)) < margin;
   };

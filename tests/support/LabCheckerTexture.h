@@ -12,8 +12,8 @@ namespace labtest
 {
 struct Checker
 {
-  int cells = 8;        // cells per side, one texel each
-  glm::u8vec3 even;     // colour of the cell (0, 0), a texel of 8-bit channels
+  int cells = 8;    // cells per side, one texel each
+  glm::u8vec3 even; // colour of the cell (0, 0), a texel of 8-bit channels
   glm::u8vec3 odd;
 
   /// The texel at texture coordinates (u, v), as the GPU reads it with nearest filtering.

@@ -15,8 +15,8 @@ struct ImportSummary
 {
   size_t actors = 0;
   long triangles = 0;
-  long lines = 0;    // line cells (each `l` is one polyline)
-  long vertices = 0; // vertex cells (each index of a `p`)
+  long lines = 0;      // line cells (each `l` is one polyline)
+  long vertices = 0;   // vertex cells (each index of a `p`)
   size_t textures = 0; // distinct vtkTexture objects on the properties
 };
 

@@ -8,8 +8,8 @@ namespace labref
 namespace
 {
 // One light's term before attenuation: (a + max(N.L, 0)) * base + s * k * spec, times C.
-glm::dvec3 term(const glm::dvec3& l, const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& colour,
-  double ambient, double specular, const Material& material, Model model)
+glm::dvec3 term(const glm::dvec3& l, const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& colour, double ambient,
+  double specular, const Material& material, Model model)
 {
   const double shininess = std::clamp(material.ns, 1.0, 1000.0);
   double cosine = 0.0;
@@ -28,8 +28,7 @@ glm::dvec3 term(const glm::dvec3& l, const glm::dvec3& n, const glm::dvec3& v, c
 }
 }
 
-glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& n, const Material& material,
-  const Lights& lights, Model model)
+glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& n, const Material& material, const Lights& lights, Model model)
 {
   const glm::dvec3 v = glm::normalize(-p);
   glm::dvec3 colour(0.0);
@@ -42,8 +41,7 @@ glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& n, const Material& mater
   {
     const double d = glm::length(light.position - p);
     const glm::dvec3 l = (light.position - p) / d;
-    const double att =
-      1.0 / (light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d);
+    const double att = 1.0 / (light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d);
     colour += att * term(l, n, v, light.colour, light.ambient, light.specular, material, model);
   }
   return glm::min(colour, glm::dvec3(1.0));

@@ -32,7 +32,7 @@ struct DirectionalLight
 
 struct PointLight
 {
-  glm::dvec3 position;                  // eye space
+  glm::dvec3 position;                     // eye space
   glm::dvec3 attenuation{ 1.0, 0.0, 0.0 }; // Kc, Kl, Kq
   glm::dvec3 colour{ 1.0 };
   double ambient = 0.2;
@@ -46,8 +46,7 @@ struct Lights
 };
 
 /// The colour of a fragment at eye-space point p with unit normal n, each channel in [0, 1].
-glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& n, const Material& material,
-  const Lights& lights, Model model);
+glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& n, const Material& material, const Lights& lights, Model model);
 }
 
 #endif

@@ -27,8 +27,8 @@ std::string slurp(const std::string& path)
 }
 }
 
-Run runLablight(const std::vector<std::string>& arguments,
-  const std::map<std::string, std::optional<std::string>>& environment)
+Run runLablight(
+  const std::vector<std::string>& arguments, const std::map<std::string, std::optional<std::string>>& environment)
 {
   std::vector<std::string> variables;
   for (char** v = environ; *v; ++v)

@@ -18,8 +18,8 @@ struct Run
 
 /// Runs build/bin/lablight with these arguments; `environment` sets variables, and a
 /// variable mapped to nothing is removed (DISPLAY, say).
-Run runLablight(const std::vector<std::string>& arguments,
-  const std::map<std::string, std::optional<std::string>>& environment = {});
+Run runLablight(
+  const std::vector<std::string>& arguments, const std::map<std::string, std::optional<std::string>>& environment = {});
 }
 
 #endif

@@ -94,8 +94,7 @@ void writePng(const Image& image, const std::string& path)
   auto* out = static_cast<std::uint8_t*>(data->GetScalarPointer());
   for (int y = 0; y < image.height; ++y)
   {
-    std::copy_n(image.at(0, image.height - 1 - y), image.width * 3,
-      out + static_cast<size_t>(y) * image.width * 3);
+    std::copy_n(image.at(0, image.height - 1 - y), image.width * 3, out + static_cast<size_t>(y) * image.width * 3);
   }
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(data);
@@ -138,8 +137,7 @@ double luminanceDeviation(const Image& image)
   const size_t pixels = image.rgb.size() / 3;
   for (size_t p = 0; p < pixels; ++p)
   {
-    const double y = 0.2126 * image.rgb[p * 3] + 0.7152 * image.rgb[p * 3 + 1] +
-      0.0722 * image.rgb[p * 3 + 2];
+    const double y = 0.2126 * image.rgb[p * 3] + 0.7152 * image.rgb[p * 3 + 1] + 0.0722 * image.rgb[p * 3 + 2];
     sum += y;
     squares += y * y;
   }

@@ -30,8 +30,8 @@ void parseResolution(const std::string& text, int& width, int& height)
   }
   if (w < 1 || h < 1 || w > maximumSide || h > maximumSide)
   {
-    throw UsageError("--resolution: each side must be between 1 and " +
-      std::to_string(maximumSide) + ", got '" + text + "'");
+    throw UsageError(
+      "--resolution: each side must be between 1 and " + std::to_string(maximumSide) + ", got '" + text + "'");
   }
   width = static_cast<int>(w);
   height = static_cast<int>(h);
@@ -146,19 +146,22 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--shading", options.shading, "specular model: blinn-phong or phong");
   app.add_flag("--no-maps", options.noMaps, "ignore diffuse and specular maps");
   app.add_option("--background", texts.background, "background colour R,G,B in 0..1");
-  app.add_option("--light", texts.lights,
-    "replaces the scene's lights (repeatable): dir:DX,DY,DZ[:color=R,G,B][:ambient=A][:specular=S] "
-    "or point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S]")
+  app
+    .add_option("--light", texts.lights,
+      "replaces the scene's lights (repeatable): dir:DX,DY,DZ[:color=R,G,B][:ambient=A][:specular=S] "
+      "or point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S]")
     ->allow_extra_args(false) // one value per --light, so that files may follow
     ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--camera-position", texts.cameraPosition, "camera position X,Y,Z");
   app.add_option("--camera-focal-point", texts.cameraFocalPoint, "camera focal point X,Y,Z");
   app.add_option("--camera-view-up", texts.cameraViewUp, "camera view up X,Y,Z");
   app.add_option("--camera-view-angle", texts.cameraViewAngle, "camera view angle in degrees");
-  app.add_option("--reference", options.reference,
-    "compare the render with this baseline PNG; exit 4 when they differ");
-  app.add_option("--reference-threshold", options.referenceThreshold,
-    "the largest error that still matches (see README)")->capture_default_str();
+  app.add_option(
+    "--reference", options.reference, "compare the render with this baseline PNG; exit 4 when they differ");
+  app
+    .add_option(
+      "--reference-threshold", options.referenceThreshold, "the largest error that still matches (see README)")
+    ->capture_default_str();
   app.add_flag("--verbose", options.verbose, "print what VTK and LabLight report");
   app.add_flag("--quiet", options.quiet, "print errors only");
   app.set_version_flag("--version", std::string("lablight ") + LABLIGHT_VERSION);

@@ -33,8 +33,8 @@ ReferenceComparison compareWithReference(vtkImageData* render, const std::string
   reader->GetOutput()->GetDimensions(want);
   if (have[0] != want[0] || have[1] != want[1])
   {
-    result.problem = "the render is " + std::to_string(have[0]) + "x" + std::to_string(have[1]) +
-      ", the baseline " + std::to_string(want[0]) + "x" + std::to_string(want[1]);
+    result.problem = "the render is " + std::to_string(have[0]) + "x" + std::to_string(have[1]) + ", the baseline " +
+      std::to_string(want[0]) + "x" + std::to_string(want[1]);
     return result;
   }
   vtkNew<vtkImageExtractComponents> rgb; // a grey or RGBA baseline is compared as RGB

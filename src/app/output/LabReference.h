@@ -12,10 +12,10 @@ namespace lablight
 struct ReferenceComparison
 {
   bool baselineMissing = false;
-  double error = 1;     // see compareWithReference
+  double error = 1; // see compareWithReference
   bool matches = false;
-  bool unreadable = false; // the baseline is no PNG that can be read
-  std::string problem;  // why the images could not be compared, or empty
+  bool unreadable = false;                  // the baseline is no PNG that can be read
+  std::string problem;                      // why the images could not be compared, or empty
   vtkSmartPointer<vtkImageData> difference; // VTK's difference image, when compared
 };
 

@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 
 namespace lablight
 {
-std::string importActors(const std::string& path, vtkRenderer* renderer, ImportLog log,
-  std::vector<vtkSmartPointer<vtkActor>>& actors)
+std::string importActors(
+  const std::string& path, vtkRenderer* renderer, ImportLog log, std::vector<vtkSmartPointer<vtkActor>>& actors)
 {
   if (std::string why = fileProblem(path); !why.empty())
   {
@@ -34,7 +34,8 @@ std::string importActors(const std::string& path, vtkRenderer* renderer, ImportL
   importer->SetFileName(path.c_str());
   importer->SetRenderWindow(renderer->GetRenderWindow());
   importer->Update();
-  const auto print = [](const std::vector<std::string>& lines) {
+  const auto print = [](const std::vector<std::string>& lines)
+  {
     for (const std::string& line : lines)
     {
       std::cerr << "lablight: warning: " << line << "\n";

@@ -23,9 +23,8 @@ struct ImportLog
 /// Imports an OBJ model into the renderer with vtkLabOBJImporter, printing its warnings
 /// as `log` says, and gives its actors; returns the error line when nothing could be
 /// imported, else empty.
-std::string importActors(const std::string& path, vtkRenderer* renderer, ImportLog log,
-  std::vector<vtkSmartPointer<vtkActor>>& actors);
-
+std::string importActors(
+  const std::string& path, vtkRenderer* renderer, ImportLog log, std::vector<vtkSmartPointer<vtkActor>>& actors);
 
 /// Writes the image to a PNG at once, through a temporary file; returns an error line.
 std::string writePngFile(const std::string& path, vtkImageData* image);

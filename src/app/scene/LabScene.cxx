@@ -25,7 +25,7 @@ struct Bounds
 };
 constexpr double huge = 1e9;
 constexpr Bounds anyCoordinate{ -huge, huge };
-constexpr Bounds strength{ 0, 1 };     // ambient and specular strengths
+constexpr Bounds strength{ 0, 1 };          // ambient and specular strengths
 constexpr Bounds colorComponent{ 0, 1000 }; // above 1 is a brighter light
 constexpr Bounds lightRange{ 1e-6, huge };
 constexpr Bounds coefficient{ 0, huge };
@@ -42,8 +42,7 @@ std::string describe(double value)
 
 std::string outOfRange(double value, Bounds bounds)
 {
-  return describe(value) + " is out of range [" + describe(bounds.low) + ", " +
-    describe(bounds.high) + "]";
+  return describe(value) + " is out of range [" + describe(bounds.low) + ", " + describe(bounds.high) + "]";
 }
 
 bool inside(double value, Bounds bounds)
@@ -67,7 +66,9 @@ class Checked
 {
 public:
   Checked(const json& value, std::string path, const std::string& file)
-    : Value(value), Path(std::move(path)), File(file)
+    : Value(value)
+    , Path(std::move(path))
+    , File(file)
   {
   }
 
@@ -224,12 +225,11 @@ private:
 LightSpec readLight(const Checked& node)
 {
   LightSpec light;
-  node.onlyKeys({ "type", "direction", "position", "color", "ambient", "specular", "range",
-    "attenuation", "follow_camera" });
+  node.onlyKeys(
+    { "type", "direction", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera" });
   if (node.at("type").oneOf({ "directional", "point" }) == "point")
   {
-    node.onlyKeys({ "type", "position", "color", "ambient", "specular", "range", "attenuation",
-      "follow_camera" });
+    node.onlyKeys({ "type", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera" });
     light.type = LightSpec::Type::Point;
     light.position = node.at("position").vec3(anyCoordinate);
     if (node.has("range") && node.has("attenuation"))
@@ -372,8 +372,8 @@ void readCamera(const Checked& node, CameraSpec& camera)
     const Vec3 d{ f[0] - p[0], f[1] - p[1], f[2] - p[2] };
     const Vec3 side{ d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0] };
     const double length = std::sqrt(side[0] * side[0] + side[1] * side[1] + side[2] * side[2]);
-    const double scale = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) *
-      std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    const double scale =
+      std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     if (length <= 1e-9 * scale)
     {
       node.at("view_up").fail("it lies along the line of sight");
@@ -550,9 +550,7 @@ std::optional<std::vector<double>> parseNumbers(const std::string& text, size_t 
 
 LightSpec parseLightOption(const std::string& text)
 {
-  const auto fail = [&text](const std::string& what) {
-    throw SceneError("--light '" + text + "': " + what);
-  };
+  const auto fail = [&text](const std::string& what) { throw SceneError("--light '" + text + "': " + what); };
   std::vector<std::string> parts;
   std::istringstream in(text);
   for (std::string part; std::getline(in, part, ':');)
@@ -572,7 +570,8 @@ LightSpec parseLightOption(const std::string& text)
   {
     fail("unknown light type '" + parts[0] + "' (expected dir or point)");
   }
-  const auto vec3 = [&](const std::string& value, const std::string& what) {
+  const auto vec3 = [&](const std::string& value, const std::string& what)
+  {
     auto numbers = parseNumbers(value, 3);
     if (!numbers)
     {
@@ -580,7 +579,8 @@ LightSpec parseLightOption(const std::string& text)
     }
     return Vec3{ (*numbers)[0], (*numbers)[1], (*numbers)[2] };
   };
-  const auto scalar = [&](const std::string& value, const std::string& what, Bounds bounds) {
+  const auto scalar = [&](const std::string& value, const std::string& what, Bounds bounds)
+  {
     auto number = parseNumbers(value, 1);
     if (!number)
     {
@@ -662,7 +662,8 @@ LightSpec parseLightOption(const std::string& text)
     }
     else
     {
-      fail("unknown key '" + key + "' for a " + (light.type == LightSpec::Type::Point ? "point" : "directional") + " light");
+      fail("unknown key '" + key + "' for a " + (light.type == LightSpec::Type::Point ? "point" : "directional") +
+        " light");
     }
   }
   return light;

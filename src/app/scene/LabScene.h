@@ -31,11 +31,11 @@ struct LightSpec
   Vec3 direction{ 0, -1, 0 }; // directional: the way the light travels
   Vec3 position{ 0, 0, 0 };   // point
   Vec3 color{ 1, 1, 1 };
-  double ambient = 0.2;  // the lab's ambientStrength
-  double specular = 0.5; // the lab's specularStrength
-  std::optional<double> range; // an Ogre3D row, picked by range
+  double ambient = 0.2;                    // the lab's ambientStrength
+  double specular = 0.5;                   // the lab's specularStrength
+  std::optional<double> range;             // an Ogre3D row, picked by range
   Vec3 attenuation{ 1.0, 0.0045, 0.0075 }; // Kc, Kl, Kq: the lab's own example values
-  bool followCamera = false; // given in camera coordinates, moving with the camera
+  bool followCamera = false;               // given in camera coordinates, moving with the camera
 };
 
 struct ObjectSpec
@@ -54,8 +54,8 @@ struct ScatterSpec
   Vec3 min{ 0, 0, 0 };
   Vec3 max{ 0, 0, 0 };
   double scale = 1.0;
-  bool randomYaw = true;    // each copy turned about Y by a random angle
-  double minDistance = 0;   // copies at least this far apart, where the box has room
+  bool randomYaw = true;  // each copy turned about Y by a random angle
+  double minDistance = 0; // copies at least this far apart, where the box has room
 };
 
 struct CameraSpec

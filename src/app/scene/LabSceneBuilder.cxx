@@ -45,7 +45,10 @@ class Models
 {
 public:
   Models(vtkRenderer* renderer, ImportLog log, const Progress& progress, size_t total)
-    : Renderer(renderer), Log(log), Report(progress), Total(total)
+    : Renderer(renderer)
+    , Log(log)
+    , Report(progress)
+    , Total(total)
   {
   }
 
@@ -202,8 +205,8 @@ double sceneDiagonal(vtkRenderer* renderer)
   {
     return 1.0;
   }
-  return std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
-    std::pow(bounds[5] - bounds[4], 2));
+  return std::sqrt(
+    std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) + std::pow(bounds[5] - bounds[4], 2));
 }
 
 // A small unlit sphere in the light's colour where a point light stands.
@@ -219,8 +222,7 @@ vtkSmartPointer<vtkActor> marker(const LightSpec& light, double radius)
   actor->SetMapper(mapper);
   actor->GetProperty()->LightingOff();
   const double brightest = std::max({ light.color[0], light.color[1], light.color[2], 1.0 });
-  actor->GetProperty()->SetColor(light.color[0] / brightest, light.color[1] / brightest,
-    light.color[2] / brightest);
+  actor->GetProperty()->SetColor(light.color[0] / brightest, light.color[1] / brightest, light.color[2] / brightest);
   actor->SetPosition(light.position[0], light.position[1], light.position[2]);
   actor->SetPickable(false);
   return actor;

@@ -22,7 +22,7 @@ struct BuiltScene
   std::vector<LightSpec> specs;                   // the lights as described
   std::vector<vtkSmartPointer<vtkLight>> lights;  // as built, in the same order
   std::vector<vtkSmartPointer<vtkActor>> markers; // per light: its marker, or null
-  double size = 1; // the diagonal of the objects' bounds
+  double size = 1;                                // the diagonal of the objects' bounds
 };
 
 /// How far the scene has loaded: models placed out of all to place.

@@ -74,7 +74,11 @@ void styleText(vtkTextActor* text, int corner)
 }
 
 LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera, ShadingModel model, bool maps)
-  : Renderer(renderer), Scene(std::move(scene)), Camera(std::move(camera)), Model(model), Maps(true)
+  : Renderer(renderer)
+  , Scene(std::move(scene))
+  , Camera(std::move(camera))
+  , Model(model)
+  , Maps(true)
 {
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
@@ -211,7 +215,8 @@ std::string LabViewer::legend() const
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
     const LightSpec& spec = this->Scene.specs[i];
-    text << "\n" << (static_cast<int>(i) == this->Selected ? '>' : ' ') << (i + 1) << ' '
+    text << "\n"
+         << (static_cast<int>(i) == this->Selected ? '>' : ' ') << (i + 1) << ' '
          << (isPointLight(spec) ? "point" : "directional") << (spec.followCamera ? " (camera)" : "")
          << (this->lightOn(i) ? "" : " off");
     if (isPointLight(spec))

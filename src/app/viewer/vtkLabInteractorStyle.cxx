@@ -68,9 +68,8 @@ std::function<void()> vtkLabInteractorStyle::ActionFor(const std::string& key)
   }
   if (key == "s")
   {
-    return [this, &viewer] {
-      (this->Messages ? *this->Messages : std::cerr) << "lablight: " << viewer.saveScreenshot() << "\n";
-    };
+    return [this, &viewer]
+    { (this->Messages ? *this->Messages : std::cerr) << "lablight: " << viewer.saveScreenshot() << "\n"; };
   }
   if (key == "h")
   {

@@ -11,8 +11,7 @@ extern "C" unsigned int glxewInit()
   using Function = unsigned int (*)();
   using CurrentContext = void* (*)();
   static const auto real = reinterpret_cast<Function>(dlsym(RTLD_NEXT, "glxewInit"));
-  static const auto glxCurrent =
-    reinterpret_cast<CurrentContext>(dlsym(RTLD_DEFAULT, "glXGetCurrentContext"));
+  static const auto glxCurrent = reinterpret_cast<CurrentContext>(dlsym(RTLD_DEFAULT, "glXGetCurrentContext"));
   const unsigned int glewOk = 0;
   return real && glxCurrent && glxCurrent() ? real() : glewOk;
 }

@@ -14,10 +14,8 @@ Proc osmesaProc(const unsigned char* name)
   using CurrentContext = void* (*)();
   using GetProcAddress = Proc (*)(const char*);
   // Present only when libOSMesa is preloaded, which the OSMesa backend arranges.
-  static const auto current =
-    reinterpret_cast<CurrentContext>(dlsym(RTLD_DEFAULT, "OSMesaGetCurrentContext"));
-  static const auto lookup =
-    reinterpret_cast<GetProcAddress>(dlsym(RTLD_DEFAULT, "OSMesaGetProcAddress"));
+  static const auto current = reinterpret_cast<CurrentContext>(dlsym(RTLD_DEFAULT, "OSMesaGetCurrentContext"));
+  static const auto lookup = reinterpret_cast<GetProcAddress>(dlsym(RTLD_DEFAULT, "OSMesaGetProcAddress"));
   return current && lookup && current() ? lookup(reinterpret_cast<const char*>(name)) : nullptr;
 }
 

@@ -43,7 +43,8 @@ bool transformed(const tinyobj::texture_option_t& options)
 }
 }
 
-vtkTexture* MapCache::texture(const std::filesystem::path& file, const tinyobj::texture_option_t& options, std::string& why)
+vtkTexture* MapCache::texture(
+  const std::filesystem::path& file, const tinyobj::texture_option_t& options, std::string& why)
 {
   const std::string path = file.string();
   auto image = this->Images.find(path);

@@ -14,9 +14,9 @@ namespace lablight::obj
 namespace
 {
 // The keys tinyobjloader reads; any other is reported as skipped.
-const std::set<std::string> knownKeys = { "newmtl", "Ka", "Kd", "Ks", "Ke", "Kt", "Tf", "Ns", "Ni", "d", "Tr",
-  "illum", "map_Ka", "map_Kd", "map_Ks", "map_Ns", "map_d", "map_Ke", "map_Bump", "map_bump", "bump", "norm",
-  "disp", "refl", "Pr", "Pm", "Ps", "Pc", "Pcr", "aniso", "anisor", "map_Pr", "map_Pm", "map_Ps" };
+const std::set<std::string> knownKeys = { "newmtl", "Ka", "Kd", "Ks", "Ke", "Kt", "Tf", "Ns", "Ni", "d", "Tr", "illum",
+  "map_Ka", "map_Kd", "map_Ks", "map_Ns", "map_d", "map_Ke", "map_Bump", "map_bump", "bump", "norm", "disp", "refl",
+  "Pr", "Pm", "Ps", "Pc", "Pcr", "aniso", "anisor", "map_Pr", "map_Pm", "map_Ps" };
 
 /// Which materials gave Ks and Ns (tinyobjloader fills absent values with 0), and a
 /// detail for every key it skips.
@@ -68,9 +68,10 @@ Given scanKeys(const std::string& text, Diagnostics& diagnostics)
 
 bool sameIgnoringCase(const std::string& a, const std::string& b)
 {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-    return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-  });
+  return a.size() == b.size() &&
+    std::equal(a.begin(), a.end(), b.begin(),
+      [](char x, char y)
+      { return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y)); });
 }
 
 fs::path findIn(const fs::path& folder, const fs::path& relative)

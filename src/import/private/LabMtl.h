@@ -31,8 +31,8 @@ bool readMtl(const std::filesystem::path& file, std::map<std::string, Material>&
 /// The image file a map names, or an empty path when there is none. Looked for in
 /// `folder` (then `texturePath`, when given): backslashes and `.\` prefixes as written
 /// by Windows exporters, names with spaces, and a case-insensitive match.
-std::filesystem::path findMap(const std::string& name, const std::filesystem::path& folder,
-  const std::filesystem::path& texturePath);
+std::filesystem::path findMap(
+  const std::string& name, const std::filesystem::path& folder, const std::filesystem::path& texturePath);
 }
 
 #endif

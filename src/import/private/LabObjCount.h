@@ -20,7 +20,7 @@ struct Counts
   size_t positions = 0; // exact: every `v`, `vt`, `vn` line keeps its slot
   size_t texcoords = 0;
   size_t normals = 0;
-  size_t elements = 0;  // at most: skipped elements take none
+  size_t elements = 0; // at most: skipped elements take none
   size_t corners = 0;
   long lines = 0;
 

@@ -10,8 +10,7 @@ constexpr size_t maximumKept = 20;
 
 std::string Diagnostics::prefixed(long line, const std::string& what) const
 {
-  return line > 0 ? this->File + ": line " + std::to_string(line) + ": " + what
-                  : this->File + ": " + what;
+  return line > 0 ? this->File + ": line " + std::to_string(line) + ": " + what : this->File + ": " + what;
 }
 
 void Diagnostics::error(long line, const std::string& what)

@@ -14,8 +14,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <thread>
 #include <limits>
+#include <thread>
 
 namespace lablight::obj
 {
@@ -60,7 +60,11 @@ struct CellsOut
     *this->offset++ = 0;
   }
 
-  void add(std::int32_t point) { *this->id++ = point; ++this->written; }
+  void add(std::int32_t point)
+  {
+    *this->id++ = point;
+    ++this->written;
+  }
   void endCell() { *this->offset++ = this->written; }
 
   vtkSmartPointer<vtkCellArray> cells()
@@ -82,22 +86,24 @@ public:
 
   vtkSmartPointer<vtkPolyData> build(std::int32_t material)
   {
-    this->forEachElement(material, [this](size_t, std::uint32_t begin, std::uint32_t end, ElementKind kind, std::int32_t) {
-      const vtkIdType n = end - begin;
-      switch (kind)
+    this->forEachElement(material,
+      [this](size_t, std::uint32_t begin, std::uint32_t end, ElementKind kind, std::int32_t)
       {
-        case ElementKind::Face:
-          this->Triangles += n - 2;
-          break;
-        case ElementKind::Line:
-          ++this->Lines;
-          this->LineIds += n;
-          break;
-        case ElementKind::Point:
-          this->Verts += n;
-          break;
-      }
-    });
+        const vtkIdType n = end - begin;
+        switch (kind)
+        {
+          case ElementKind::Face:
+            this->Triangles += n - 2;
+            break;
+          case ElementKind::Line:
+            ++this->Lines;
+            this->LineIds += n;
+            break;
+          case ElementKind::Point:
+            this->Verts += n;
+            break;
+        }
+      });
     if (this->Triangles + this->Lines + this->Verts == 0)
     {
       return nullptr;
@@ -115,7 +121,8 @@ public:
     std::vector<std::array<float, 3>> polygon;
     std::vector<std::uint32_t> triangles;
     this->forEachElement(material,
-      [&](size_t element, std::uint32_t begin, std::uint32_t end, ElementKind kind, std::int32_t part) {
+      [&](size_t element, std::uint32_t begin, std::uint32_t end, ElementKind kind, std::int32_t part)
+      {
         const std::int32_t smoothing = this->Smoothing;
         ids.clear();
         for (std::uint32_t c = begin; c < end; ++c)
@@ -376,8 +383,8 @@ private:
   }
 
   const ObjData& Data;
-  std::vector<std::int32_t> FirstPoint; // per position: the last point made from it
-  std::vector<std::int32_t> NextPoint;  // the point made before it from its position
+  std::vector<std::int32_t> FirstPoint;  // per position: the last point made from it
+  std::vector<std::int32_t> NextPoint;   // the point made before it from its position
   std::vector<std::int32_t> PointCorner; // the corner a point copies; -1 - v for a bare position
   std::vector<std::int32_t> PointTexcoord;
   std::vector<std::int64_t> PointNormalKey;
@@ -397,7 +404,8 @@ std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data)
 {
   std::vector<vtkSmartPointer<vtkPolyData>> meshes(data.materialNames.size());
   std::atomic<size_t> next{ 0 };
-  const auto work = [&]() {
+  const auto work = [&]()
+  {
     for (size_t m = next++; m < meshes.size(); m = next++)
     {
       meshes[m] = MeshBuilder(data).build(static_cast<std::int32_t>(m));

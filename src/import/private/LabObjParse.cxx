@@ -70,7 +70,8 @@ public:
     std::vector<std::int32_t> materials(local.materialNames.size());
     for (size_t m = 0; m < materials.size(); ++m)
     {
-      auto [at, added] = this->Materials.emplace(local.materialNames[m], static_cast<std::int32_t>(this->Data.materialNames.size()));
+      auto [at, added] =
+        this->Materials.emplace(local.materialNames[m], static_cast<std::int32_t>(this->Data.materialNames.size()));
       if (added)
       {
         this->Data.materialNames.push_back(local.materialNames[m]);
@@ -91,8 +92,8 @@ public:
     }
     for (const Run& run : local.runs)
     {
-      this->addRun({ static_cast<std::uint32_t>(run.firstElement + this->Elements), materials[run.material], run.smoothing,
-        parts[run.part] });
+      this->addRun({ static_cast<std::uint32_t>(run.firstElement + this->Elements), materials[run.material],
+        run.smoothing, parts[run.part] });
     }
     this->moveElements(piece, start.before);
     this->addPerVertex(local, start.before.positions);
@@ -138,7 +139,8 @@ private:
     if (!local.badPositions.empty())
     {
       this->Data.badPositions.resize(before, 0);
-      this->Data.badPositions.insert(this->Data.badPositions.end(), local.badPositions.begin(), local.badPositions.end());
+      this->Data.badPositions.insert(
+        this->Data.badPositions.end(), local.badPositions.begin(), local.badPositions.end());
     }
   }
 
@@ -220,7 +222,8 @@ ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const TextDone
   data.runs.push_back({ 0, 0, 0, 0 });
 
   std::vector<Piece> parsed(n);
-  const auto parse = [&](size_t k) {
+  const auto parse = [&](size_t k)
+  {
     parsed[k] = Piece();
     parsed[k].report.setFile(diagnostics.file());
     parsePiece(pieces[k], starts[k], data, parsed[k], done);

@@ -48,10 +48,10 @@ struct Mtllib
 
 struct ObjData
 {
-  Buffer<float> positions;           // x y z
-  std::vector<float> colours;        // r g b per position; empty when the file has none
-  Buffer<float> texcoords;           // u v
-  Buffer<float> normals;             // x y z
+  Buffer<float> positions;                // x y z
+  std::vector<float> colours;             // r g b per position; empty when the file has none
+  Buffer<float> texcoords;                // u v
+  Buffer<float> normals;                  // x y z
   std::vector<std::uint8_t> badPositions; // 1 where `v` was unusable; empty when none was
   Buffer<Corner> corners;
   Buffer<std::uint32_t> elementEnd; // element i's corners end here

@@ -91,7 +91,8 @@ public:
       this->State.smoothing = smoothingGroup(group, valid);
       if (!valid)
       {
-        this->Report.warning(this->LineNumber, "expected a smoothing group number or 'off', got '" + std::string(group) + "'");
+        this->Report.warning(
+          this->LineNumber, "expected a smoothing group number or 'off', got '" + std::string(group) + "'");
       }
       this->stateChanged();
     }
@@ -165,14 +166,16 @@ private:
       float extra = 0;
       if (!in.number(count < 3 ? value[count] : extra, bad))
       {
-        this->Report.warning(this->LineNumber, std::string(what) + ": expected a number, got '" + std::string(bad) + "'");
+        this->Report.warning(
+          this->LineNumber, std::string(what) + ": expected a number, got '" + std::string(bad) + "'");
         break;
       }
       ++count;
     }
     if (bad.empty() && count < least)
     {
-      this->Report.warning(this->LineNumber, std::string(what) + " needs " + std::to_string(least) + " numbers, got " + std::to_string(count));
+      this->Report.warning(this->LineNumber,
+        std::string(what) + " needs " + std::to_string(least) + " numbers, got " + std::to_string(count));
     }
     // Kept even when unusable, so that the indices of the later ones stay right.
     std::memcpy(into, value, sizeof(float) * kept);
@@ -184,8 +187,9 @@ private:
     const long index = raw < 0 ? static_cast<long>(count) + raw : raw - 1;
     if (index < 0 || index >= static_cast<long>(count))
     {
-      this->Report.warning(this->LineNumber, "'" + std::string(text) + "': " + what + " index " + std::to_string(raw) +
-          " is out of range (" + std::to_string(count) + " so far); element skipped");
+      this->Report.warning(this->LineNumber,
+        "'" + std::string(text) + "': " + what + " index " + std::to_string(raw) + " is out of range (" +
+          std::to_string(count) + " so far); element skipped");
       return -1;
     }
     return static_cast<std::int32_t>(index);
@@ -195,7 +199,8 @@ private:
   bool badPosition(std::int32_t position) const
   {
     const size_t earlier = this->Start.before.positions;
-    const std::vector<std::uint8_t>& bad = size_t(position) < earlier ? *this->Start.earlierBad : this->Data.badPositions;
+    const std::vector<std::uint8_t>& bad =
+      size_t(position) < earlier ? *this->Start.earlierBad : this->Data.badPositions;
     const size_t index = size_t(position) < earlier ? size_t(position) : size_t(position) - earlier;
     return index < bad.size() && bad[index];
   }
@@ -217,7 +222,8 @@ private:
       std::string_view text;
       if (!in.corner(v, vt, vn, text))
       {
-        this->Report.warning(this->LineNumber, "expected v, v/vt, v//vn or v/vt/vn, got '" + std::string(text) + "'; element skipped");
+        this->Report.warning(
+          this->LineNumber, "expected v, v/vt, v//vn or v/vt/vn, got '" + std::string(text) + "'; element skipped");
         usable = false;
         break;
       }
@@ -242,8 +248,9 @@ private:
     }
     if (usable && written - first < least)
     {
-      this->Report.warning(this->LineNumber, "needs at least " + std::to_string(least) + " vertices, got " +
-          std::to_string(written - first) + "; element skipped");
+      this->Report.warning(this->LineNumber,
+        "needs at least " + std::to_string(least) + " vertices, got " + std::to_string(written - first) +
+          "; element skipped");
       usable = false;
     }
     if (!usable)
@@ -270,8 +277,8 @@ private:
 
   std::int32_t part()
   {
-    auto [at, added] = this->Parts.emplace(std::make_pair(this->Object, this->Group),
-      static_cast<std::int32_t>(this->Data.parts.size()));
+    auto [at, added] = this->Parts.emplace(
+      std::make_pair(this->Object, this->Group), static_cast<std::int32_t>(this->Data.parts.size()));
     if (added)
     {
       this->Data.parts.push_back({ this->Object, this->Group });

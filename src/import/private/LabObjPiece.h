@@ -10,7 +10,7 @@ namespace lablight::obj
 /// Where a piece starts: what the text before it holds, and the state it leaves.
 struct PieceStart
 {
-  Counts before;    // the slots of the earlier pieces (elements and corners: at most)
+  Counts before; // the slots of the earlier pieces (elements and corners: at most)
   CutState state;
   const std::vector<std::uint8_t>* earlierBad; // badPositions of the earlier pieces
 };

@@ -34,14 +34,14 @@ struct LightUniformNames
     for (int i = 0; i < maxDirectionalLights; ++i)
     {
       const std::string name = "dirLights[" + std::to_string(i) + "].";
-      directional.push_back({ name + "direction", name + "colour", name + "ambientStrength",
-        name + "specularStrength" });
+      directional.push_back(
+        { name + "direction", name + "colour", name + "ambientStrength", name + "specularStrength" });
     }
     for (int i = 0; i < maxPointLights; ++i)
     {
       const std::string name = "pointLights[" + std::to_string(i) + "].";
-      point.push_back({ name + "position", name + "colour", name + "attenuation",
-        name + "ambientStrength", name + "specularStrength" });
+      point.push_back({ name + "position", name + "colour", name + "attenuation", name + "ambientStrength",
+        name + "specularStrength" });
     }
   }
 };
@@ -106,22 +106,23 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
     {
       if (int(rig.directional.size()) == maxDirectionalLights)
       {
-        warnOnce(tooManyDirectional, "lab shading: more directional lights than the shader's " +
-            std::to_string(maxDirectionalLights) + "; only the first ones are used");
+        warnOnce(tooManyDirectional,
+          "lab shading: more directional lights than the shader's " + std::to_string(maxDirectionalLights) +
+            "; only the first ones are used");
         continue;
       }
       double focal[3];
       light->GetTransformedFocalPoint(focal);
-      const double direction[3] = { focal[0] - position[0], focal[1] - position[1],
-        focal[2] - position[2] };
+      const double direction[3] = { focal[0] - position[0], focal[1] - position[1], focal[2] - position[2] };
       rig.directional.push_back({ transformed(view, direction, 0.0), colourOf(light), ambient, specular });
     }
     else if (light->GetConeAngle() >= 90.0)
     {
       if (int(rig.point.size()) == maxPointLights)
       {
-        warnOnce(tooManyPoint, "lab shading: more point lights than the shader's " +
-            std::to_string(maxPointLights) + "; only the first ones are used");
+        warnOnce(tooManyPoint,
+          "lab shading: more point lights than the shader's " + std::to_string(maxPointLights) +
+            "; only the first ones are used");
         continue;
       }
       const double* att = light->GetAttenuationValues();
@@ -130,8 +131,9 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
     }
     else
     {
-      warnOnce(spotIgnored, "lab shading: spot lights (positional, cone angle < 90) are not "
-                            "part of the lab's model and are ignored");
+      warnOnce(spotIgnored,
+        "lab shading: spot lights (positional, cone angle < 90) are not "
+        "part of the lab's model and are ignored");
     }
   }
   return rig;

@@ -8,13 +8,11 @@
 
 namespace lablight
 {
-std::string lightingDeclarations(
-  ShadingModel model, const LabMaps& maps, int directionalLights, int pointLights)
+std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, int directionalLights, int pointLights)
 {
   std::string code = "#define LAB_MAX_DIR_LIGHTS " + std::to_string(maxDirectionalLights) +
-    "\n#define LAB_MAX_POINT_LIGHTS " + std::to_string(maxPointLights) +
-    "\n#define LAB_DIR_LIGHTS " + std::to_string(directionalLights) +
-    "\n#define LAB_POINT_LIGHTS " + std::to_string(pointLights) +
+    "\n#define LAB_MAX_POINT_LIGHTS " + std::to_string(maxPointLights) + "\n#define LAB_DIR_LIGHTS " +
+    std::to_string(directionalLights) + "\n#define LAB_POINT_LIGHTS " + std::to_string(pointLights) +
     "\n#define LAB_PHONG " + (model == ShadingModel::Phong ? "1" : "0") + "\n";
   if (!maps.diffuse.empty())
   {
@@ -29,9 +27,8 @@ std::string lightingDeclarations(
 
 LabMaps labMapsOf(const std::vector<std::string>& samplers)
 {
-  const auto has = [&samplers](const char* name) {
-    return std::find(samplers.begin(), samplers.end(), name) != samplers.end();
-  };
+  const auto has = [&samplers](const char* name)
+  { return std::find(samplers.begin(), samplers.end(), name) != samplers.end(); };
   LabMaps maps;
   maps.diffuse = has("diffuseTexture") ? "diffuseTexture" : has("actortexture") ? "actortexture" : "";
   maps.specular = has("specularTexture") ? "specularTexture" : "";

@@ -22,8 +22,7 @@ LabMaps labMapsOf(const std::vector<std::string>& samplers);
 
 /// The code for //VTK::Light::Dec: the light counts (compile-time, so that the shader's
 /// loops unroll as VTK's own per-light code does), the model, the maps, then the functions.
-std::string lightingDeclarations(
-  ShadingModel model, const LabMaps& maps, int directionalLights, int pointLights);
+std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, int directionalLights, int pointLights);
 /// The code for //VTK::Light::Impl.
 std::string lightingImplementation();
 }
