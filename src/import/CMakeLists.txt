@@ -6,10 +6,10 @@ vtk_module_add_module(LabLight::Import
     private/LabMtl.cxx
     private/LabObjCount.cxx
     private/LabObjDiagnostics.cxx
+    private/LabObjMerger.cxx
     private/LabObjMesh.cxx
     private/LabObjParse.cxx
     private/LabObjPiece.cxx
-    private/LabReadFile.cxx
     private/LabTriangulate.cxx
   HEADERS vtkLabOBJImporter.h
   NOWRAP_HEADERS LabObjPart.h)

@@ -4,6 +4,7 @@
 #include "LabMappedFile.h"
 #include "LabMtl.h"
 #include "LabObjMesh.h"
+#include "LabObjParse.h"
 
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
@@ -168,7 +169,9 @@ int vtkLabOBJImporter::ImportBegin()
       report.error(0, why);
       return finish();
     }
-    data = parseObj(file.text(), report, [&file](const char* begin, const char* end) { file.release(begin, end); });
+    ParseOptions options;
+    options.done = [&file](const char* begin, const char* end) { file.release(begin, end); };
+    data = parseObj(file.text(), report, options);
   }
   if (report.failed())
   {

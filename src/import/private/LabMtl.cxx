@@ -1,6 +1,6 @@
 #include "LabMtl.h"
 
-#include "LabReadFile.h"
+#include "LabMappedFile.h"
 
 #include <algorithm>
 #include <cctype>
@@ -114,12 +114,13 @@ Material defaultMaterial(const std::string& name)
 
 bool readMtl(const fs::path& file, std::map<std::string, Material>& materials, Diagnostics& diagnostics)
 {
-  std::string text;
-  if (std::string why = readFile(file, text); !why.empty())
+  MappedFile mapped;
+  if (std::string why = mapped.open(file); !why.empty())
   {
     diagnostics.warning(0, "MTL file '" + file.string() + "' " + why + "; default material");
     return false;
   }
+  const std::string text(mapped.text());
   if (text.find('\0') != std::string::npos)
   {
     diagnostics.warning(0, "MTL file '" + file.string() + "' is not a text file; default material");

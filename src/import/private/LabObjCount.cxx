@@ -1,6 +1,7 @@
 #include "LabObjCount.h"
 
 #include "LabObjLineReader.h"
+#include "LabObjLines.h"
 
 #include <cstring>
 
@@ -29,66 +30,57 @@ PieceCount count(std::string_view piece, const TextDone& done)
 {
   PieceCount result;
   Counts& counts = result.counts;
-  const char* at = piece.data();
-  const char* end = at + piece.size();
-  const char* released = at;
-  while (at < end)
-  {
-    const char* lineEnd = static_cast<const char*>(std::memchr(at, '\n', static_cast<size_t>(end - at)));
-    lineEnd = lineEnd ? lineEnd : end;
-    ++counts.lines;
-    if (std::memchr(at, '\0', static_cast<size_t>(lineEnd - at)))
+  forEachLine(piece, 1, done,
+    [&](const char* at, const char* lineEnd, long number)
     {
-      result.nulLine = counts.lines;
-      return result;
-    }
-    // The keyword read as the parser reads it, so that the counts match its own.
-    LineReader in(at, lineEnd);
-    const std::string_view keyword = in.word();
-    if (keyword == "v")
-    {
-      ++counts.positions;
-    }
-    else if (keyword == "vt")
-    {
-      ++counts.texcoords;
-    }
-    else if (keyword == "vn")
-    {
-      ++counts.normals;
-    }
-    else if (keyword == "f" || keyword == "l" || keyword == "p")
-    {
-      ++counts.elements;
-      while (!in.atEnd())
+      counts.lines = number;
+      if (std::memchr(at, '\0', static_cast<size_t>(lineEnd - at)))
       {
-        in.word();
-        ++counts.corners;
+        result.nulLine = number;
+        return false;
       }
-    }
-    else if (keyword == "usemtl")
-    {
-      result.state.material = in.rest();
-    }
-    else if (keyword == "o")
-    {
-      result.state.object = in.rest();
-    }
-    else if (keyword == "g")
-    {
-      result.state.group = in.rest();
-    }
-    else if (keyword == "s")
-    {
-      result.state.smoothing = in.word();
-    }
-    at = lineEnd + 1;
-    if (done && at - released > releaseEvery)
-    {
-      done(released, at);
-      released = at;
-    }
-  }
+      // The keyword read as the parser reads it, so that the counts match its own.
+      LineReader in(at, lineEnd);
+      const std::string_view keyword = in.word();
+      if (keyword == "v")
+      {
+        ++counts.positions;
+      }
+      else if (keyword == "vt")
+      {
+        ++counts.texcoords;
+      }
+      else if (keyword == "vn")
+      {
+        ++counts.normals;
+      }
+      else if (keyword == "f" || keyword == "l" || keyword == "p")
+      {
+        ++counts.elements;
+        while (!in.atEnd())
+        {
+          in.word();
+          ++counts.corners;
+        }
+      }
+      else if (keyword == "usemtl")
+      {
+        result.state.material = in.rest();
+      }
+      else if (keyword == "o")
+      {
+        result.state.object = in.rest();
+      }
+      else if (keyword == "g")
+      {
+        result.state.group = in.rest();
+      }
+      else if (keyword == "s")
+      {
+        result.state.smoothing = in.word();
+      }
+      return true;
+    });
   return result;
 }
 }

@@ -4,7 +4,7 @@
 #ifndef LabObjCount_h
 #define LabObjCount_h
 
-#include "LabObjParse.h"
+#include "LabObjData.h"
 
 #include <cstddef>
 #include <optional>
@@ -12,9 +12,6 @@
 
 namespace lablight::obj
 {
-/// Bytes of text between calls to a TextDone.
-constexpr std::ptrdiff_t releaseEvery = 8 << 20;
-
 struct Counts
 {
   size_t positions = 0; // exact: every `v`, `vt`, `vn` line keeps its slot

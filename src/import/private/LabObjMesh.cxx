@@ -8,14 +8,13 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace lablight::obj
 {
@@ -403,25 +402,15 @@ private:
 std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data)
 {
   std::vector<vtkSmartPointer<vtkPolyData>> meshes(data.materialNames.size());
-  std::atomic<size_t> next{ 0 };
-  const auto work = [&]()
-  {
-    for (size_t m = next++; m < meshes.size(); m = next++)
+  // One material per task (grain 1): their sizes differ too much to split evenly.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(meshes.size()), 1,
+    [&](vtkIdType first, vtkIdType last)
     {
-      meshes[m] = MeshBuilder(data).build(static_cast<std::int32_t>(m));
-    }
-  };
-  const size_t helpers = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), meshes.size()) - 1;
-  std::vector<std::thread> threads;
-  for (size_t t = 0; t < helpers; ++t)
-  {
-    threads.emplace_back(work);
-  }
-  work();
-  for (std::thread& thread : threads)
-  {
-    thread.join();
-  }
+      for (vtkIdType m = first; m < last; ++m)
+      {
+        meshes[m] = MeshBuilder(data).build(static_cast<std::int32_t>(m));
+      }
+    });
   return meshes;
 }
 

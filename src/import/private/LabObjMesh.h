@@ -3,7 +3,7 @@
 #ifndef LabObjMesh_h
 #define LabObjMesh_h
 
-#include "LabObjParse.h"
+#include "LabObjData.h"
 
 #include <vtkSmartPointer.h>
 

@@ -1,78 +1,32 @@
-// The OBJ text read into flat arrays, as the file numbers things: indices are resolved
-// (negative ones included) and checked, but nothing is merged or triangulated yet.
+// Parsing the text of an OBJ file into ObjData: cut into pieces at line ends, each
+// piece counted and then parsed on its own thread, the pieces merged in order.
 #ifndef LabObjParse_h
 #define LabObjParse_h
 
-#include "LabBuffer.h"
+#include "LabObjData.h"
 #include "LabObjDiagnostics.h"
-#include "LabObjPart.h"
 
-#include <cstdint>
-#include <functional>
-#include <string>
+#include <cstddef>
 #include <string_view>
 #include <vector>
 
 namespace lablight::obj
 {
-/// One vertex of a face, line or point element: 0-based indices, -1 where absent.
-struct Corner
+struct ParseOptions
 {
-  std::int32_t position;
-  std::int32_t texcoord;
-  std::int32_t normal;
+  /// How many pieces the text is cut into; 0: one per thread vtkSMPTools runs.
+  size_t pieces = 0;
+  /// Hears of the text already parsed, so that its pages can be dropped.
+  TextDone done;
 };
 
-enum class ElementKind : std::uint8_t
-{
-  Face,
-  Line,
-  Point
-};
+/// Parses OBJ text; problems go to `diagnostics` (an error when the text cannot be OBJ),
+/// the same for any number of pieces: as a parse line by line would give them.
+ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const ParseOptions& options = {});
 
-/// From `firstElement` on, until the next run, elements have this material,
-/// smoothing group (0: flat) and part.
-struct Run
-{
-  std::uint32_t firstElement;
-  std::int32_t material;
-  std::int32_t smoothing;
-  std::int32_t part;
-};
-
-struct Mtllib
-{
-  std::string name; // as written after `mtllib`
-  long line;
-};
-
-struct ObjData
-{
-  Buffer<float> positions;                // x y z
-  std::vector<float> colours;             // r g b per position; empty when the file has none
-  Buffer<float> texcoords;                // u v
-  Buffer<float> normals;                  // x y z
-  std::vector<std::uint8_t> badPositions; // 1 where `v` was unusable; empty when none was
-  Buffer<Corner> corners;
-  Buffer<std::uint32_t> elementEnd; // element i's corners end here
-  Buffer<ElementKind> elementKind;
-  std::vector<Run> runs;
-  std::vector<std::string> materialNames; // as used by `usemtl`; 0 is "" (none given)
-  std::vector<long> materialLines;        // where each name was first used
-  std::vector<Part> parts;
-  std::vector<Mtllib> mtllibs;
-  std::size_t skippedElements = 0;
-
-  std::uint32_t elementBegin(std::size_t i) const { return i == 0 ? 0 : this->elementEnd[i - 1]; }
-  std::size_t numberOfPositions() const { return this->positions.size() / 3; }
-};
-
-/// Called with a stretch of text [begin, end) that the parse has finished reading.
-using TextDone = std::function<void(const char* begin, const char* end)>;
-
-/// Parses OBJ text, its pieces on all cores; problems go to `diagnostics` (an error when
-/// the text cannot be OBJ), as a parse line by line would give them.
-ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const TextDone& done = nullptr);
+/// The text cut into n pieces, each ending after the first line end at or after k/n of
+/// the text (the last at its end); later pieces may be empty.
+std::vector<std::string_view> cutIntoPieces(std::string_view text, size_t n);
 }
 
 #endif

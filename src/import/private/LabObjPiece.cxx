@@ -1,10 +1,11 @@
 #include "LabObjPiece.h"
 
 #include "LabObjLineReader.h"
+#include "LabObjLines.h"
+#include "LabObjNumbering.h"
 
 #include <cmath>
 #include <cstring>
-#include <map>
 
 namespace lablight::obj
 {
@@ -27,10 +28,10 @@ public:
     , Shared(shared)
     , Data(piece.local)
     , Report(piece.report)
+    , Materials(withNone(piece.local.materialNames))
+    , Parts(withNone(piece.local.parts))
   {
-    this->Data.materialNames.push_back("");
-    this->Data.materialLines.push_back(0);
-    this->Data.parts.push_back({});
+    this->Data.materialLines.assign(1, 0);
     // The state at the cut, as the earlier pieces' last lines left it.
     const CutState& state = start.state;
     this->Object = std::string(state.object.value_or(""));
@@ -264,26 +265,29 @@ private:
     this->Shared.elementKind[element] = kind;
   }
 
+  /// The names a piece starts with: number 0 for "no material" and "no part" given.
+  template <typename Name>
+  static std::vector<Name>& withNone(std::vector<Name>& names)
+  {
+    names.assign(1, Name{});
+    return names;
+  }
+
   std::int32_t material(const std::string& name)
   {
-    auto [at, added] = this->Materials.emplace(name, static_cast<std::int32_t>(this->Data.materialNames.size()));
+    bool added = false;
+    const std::int32_t number = this->Materials.number(name, added);
     if (added)
     {
-      this->Data.materialNames.push_back(name);
       this->Data.materialLines.push_back(this->LineNumber);
     }
-    return at->second;
+    return number;
   }
 
   std::int32_t part()
   {
-    auto [at, added] = this->Parts.emplace(
-      std::make_pair(this->Object, this->Group), static_cast<std::int32_t>(this->Data.parts.size()));
-    if (added)
-    {
-      this->Data.parts.push_back({ this->Object, this->Group });
-    }
-    return at->second;
+    bool added = false;
+    return this->Parts.number({ this->Object, this->Group }, added);
   }
 
   void stateChanged()
@@ -315,10 +319,10 @@ private:
   size_t Texcoords = 0;
   size_t Normals = 0;
   Run State{ 0, 0, 0, 0 };
+  Numbering<std::string> Materials;
+  Numbering<Part, PartOrder> Parts;
   std::string Object;
   std::string Group;
-  std::map<std::string, std::int32_t> Materials{ { "", 0 } };
-  std::map<std::pair<std::string, std::string>, std::int32_t> Parts{ { {}, 0 } };
   long LineNumber = 0;
 };
 }
@@ -326,23 +330,13 @@ private:
 void parsePiece(std::string_view text, const PieceStart& start, ObjData& shared, Piece& piece, const TextDone& done)
 {
   Parser parser(start, shared, piece);
-  const char* at = text.data();
-  const char* released = at;
-  const char* end = at + text.size();
-  long lineNumber = start.before.lines;
-  while (at < end)
-  {
-    const char* lineEnd = static_cast<const char*>(std::memchr(at, '\n', static_cast<size_t>(end - at)));
-    lineEnd = lineEnd ? lineEnd : end;
-    LineReader in(at, lineEnd);
-    parser.line(in, ++lineNumber);
-    at = lineEnd + 1;
-    if (done && at - released > releaseEvery)
+  forEachLine(text, start.before.lines + 1, done,
+    [&parser](const char* at, const char* lineEnd, long number)
     {
-      done(released, at);
-      released = at;
-    }
-  }
+      LineReader in(at, lineEnd);
+      parser.line(in, number);
+      return true;
+    });
   piece.elements = parser.elements();
   piece.corners = parser.corners();
 }

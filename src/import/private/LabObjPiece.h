@@ -4,6 +4,7 @@
 #define LabObjPiece_h
 
 #include "LabObjCount.h"
+#include "LabObjDiagnostics.h"
 
 namespace lablight::obj
 {
