@@ -10,3 +10,8 @@ add_test(NAME test_obj_importer COMMAND test_obj_importer)
 lablight_add_test_program(test_obj_render test_obj_render.cxx)
 target_link_libraries(test_obj_render PRIVATE LabImportSummary)
 lablight_add_backend_test(test_obj_render)
+
+# The parser itself (its private headers), cut into chosen pieces.
+lablight_add_test_program(test_obj_pieces test_obj_pieces.cxx)
+target_include_directories(test_obj_pieces PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)
+add_test(NAME test_obj_pieces COMMAND test_obj_pieces)
