@@ -1,6 +1,7 @@
 // vtkLabOBJImporter on small files written by each test: MTL values and maps, texture
 // paths, normals, colours, parts and bad input.
 #include "LabImportSummary.h"
+#include "LabObjTestFolder.h"
 #include "LabTestSupport.h"
 
 #include <vtkActor.h>
@@ -26,27 +27,9 @@ namespace
 {
 const char* square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
 
-class ObjImporter : public testing::Test
+class ObjImporter : public labtest::ObjTestFolder
 {
 protected:
-  void SetUp() override
-  {
-    const auto* test = testing::UnitTest::GetInstance()->current_test_info();
-    this->Folder =
-      fs::temp_directory_path() / (std::string("lablight-") + test->name() + "-" + std::to_string(::getpid()));
-    fs::remove_all(this->Folder);
-    fs::create_directories(this->Folder);
-  }
-  void TearDown() override { fs::remove_all(this->Folder); }
-
-  std::string write(const std::string& name, const std::string& text)
-  {
-    const fs::path path = this->Folder / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
-
   /// A 2x2 PNG whose red channel is `red`.
   void image(const std::string& name, std::uint8_t red)
   {
@@ -58,13 +41,6 @@ protected:
     fs::create_directories((this->Folder / name).parent_path());
     labtest::writePng(picture, (this->Folder / name).string());
   }
-
-  vtkSmartPointer<vtkLabOBJImporter> importText(const std::string& obj)
-  {
-    return labtest::import(this->write("model.obj", obj));
-  }
-
-  fs::path Folder;
 };
 
 std::array<double, 3> colour(const double* c)
