@@ -1,5 +1,6 @@
 // The OBJ parse cut into pieces at chosen places (a line end right at the cut, a usemtl,
 // o, g or s line on it, CRLF text) gives what one piece gives, value for value.
+#include "LabObjCount.h"
 #include "LabObjParse.h"
 
 #include <gtest/gtest.h>
@@ -252,4 +253,19 @@ TEST(ObjPieces, OneTwoAndSevenPiecesGiveTheSameData)
   {
     expectSame(one, parse(text, pieces), pieces);
   }
+}
+
+// Files that large (8 GB and more) are not written by a test: their counts are checked.
+TEST(ObjLimits, CountsBeyondWhatTheArraysIndexAreRefused)
+{
+  EXPECT_EQ(beyondLimits(Counts()), "");
+  Counts counts;
+  counts.positions = 2147483647;
+  counts.corners = 715827882;
+  EXPECT_EQ(beyondLimits(counts), "");
+  counts.positions = 2147483648;
+  EXPECT_EQ(beyondLimits(counts), "2147483648 vertices are more than one import holds (2147483647)");
+  counts.positions = 0;
+  counts.corners = 715827883;
+  EXPECT_EQ(beyondLimits(counts), "715827883 element corners are more than one import holds (715827882)");
 }

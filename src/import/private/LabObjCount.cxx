@@ -3,7 +3,10 @@
 #include "LabObjLineReader.h"
 #include "LabObjLines.h"
 
+#include <cstdint>
 #include <cstring>
+#include <limits>
+#include <utility>
 
 namespace lablight::obj
 {
@@ -24,6 +27,26 @@ void CutState::update(const CutState& later)
   this->object = later.object ? later.object : this->object;
   this->group = later.group ? later.group : this->group;
   this->smoothing = later.smoothing ? later.smoothing : this->smoothing;
+}
+
+std::string beyondLimits(const Counts& total)
+{
+  constexpr size_t most = std::numeric_limits<std::int32_t>::max();
+  const std::pair<size_t, const char*> counts[] = { { total.positions, "vertices" },
+    { total.texcoords, "texture coordinates" }, { total.normals, "normals" }, { total.elements, "elements" } };
+  for (const auto& [number, what] : counts)
+  {
+    if (number > most)
+    {
+      return std::to_string(number) + " " + what + " are more than one import holds (" + std::to_string(most) + ")";
+    }
+  }
+  if (total.corners > most / 3)
+  {
+    return std::to_string(total.corners) + " element corners are more than one import holds (" +
+      std::to_string(most / 3) + ")";
+  }
+  return {};
 }
 
 PieceCount count(std::string_view piece, const TextDone& done)

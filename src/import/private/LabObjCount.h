@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace lablight::obj
@@ -44,6 +45,10 @@ struct PieceCount
 };
 
 PieceCount count(std::string_view piece, const TextDone& done);
+
+/// Why a file with these counts cannot be imported (the arrays index with 32 bits, and
+/// a face's n corners become up to 3n point ids), or empty when it can.
+std::string beyondLimits(const Counts& total);
 }
 
 #endif

@@ -35,7 +35,7 @@ struct Run
 {
   std::uint32_t firstElement;
   std::int32_t material;
-  std::int32_t smoothing;
+  std::uint32_t smoothing;
   std::int32_t part;
 };
 

@@ -3,7 +3,11 @@
 #define LabObjLineReader_h
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <locale.h>
 #include <string_view>
 
 namespace lablight::obj
@@ -31,6 +35,8 @@ class LineReader
 {
 public:
   static constexpr long absent = std::numeric_limits<long>::min();
+  /// An index of more than 18 digits: beyond any count a file can hold.
+  static constexpr long tooLarge = std::numeric_limits<long>::max();
 
   LineReader(const char* begin, const char* end)
     : At(begin)
@@ -68,7 +74,7 @@ public:
       ++first; // from_chars takes no '+'
     }
     const auto [end, status] = std::from_chars(first, last, value);
-    if (status != std::errc() || end != last || text.empty())
+    if (end != last || text.empty() || (status != std::errc() && !tiny(first, last, value)))
     {
       bad = text;
       return false;
@@ -108,21 +114,40 @@ public:
   }
 
 private:
+  /// A number too small for a float (SketchUp writes `vt 0.5 -2.07453e-048`), which
+  /// from_chars refuses: read as strtof does, 0 or the nearest denormal (in the C locale,
+  /// whatever the program's). Too large stays refused.
+  static bool tiny(const char* first, const char* last, float& value)
+  {
+    static const locale_t cLocale = newlocale(LC_ALL_MASK, "C", nullptr);
+    char copy[64];
+    const size_t length = static_cast<size_t>(last - first);
+    if (length >= sizeof copy)
+    {
+      return false;
+    }
+    std::memcpy(copy, first, length);
+    copy[length] = '\0';
+    char* end = nullptr;
+    value = strtof_l(copy, &end, cLocale);
+    return end == copy + length && std::fabs(value) <= std::numeric_limits<float>::min();
+  }
+
   /// A decimal integer with an optional sign (hand-written: from_chars was a tenth of
-  /// the import).
+  /// the import); one of more than 18 digits is read as +-`tooLarge`.
   static bool integer(const char*& p, const char* last, long& value)
   {
     const bool negative = p != last && *p == '-';
     const char* digit = p + (negative || (p != last && *p == '+'));
     long magnitude = 0;
     const char* first = digit;
-    for (; digit != last && *digit >= '0' && *digit <= '9' && digit - first < 18; ++digit)
+    for (; digit != last && *digit >= '0' && *digit <= '9'; ++digit)
     {
-      magnitude = magnitude * 10 + (*digit - '0');
+      magnitude = digit - first < 18 ? magnitude * 10 + (*digit - '0') : tooLarge;
     }
-    if (digit == first || (digit != last && *digit >= '0' && *digit <= '9'))
+    if (digit == first)
     {
-      return false; // no digits, or too many
+      return false;
     }
     value = negative ? -magnitude : magnitude;
     p = digit;

@@ -20,11 +20,12 @@ namespace lablight::obj
 {
 namespace
 {
-// How a point's normal is told apart: a file normal's index (>= 0), none (lines and
-// points without vn), one per smoothing group, or one per flat face.
+// How a point's normal is told apart: a file normal's index (0 to 2^31 - 1), none
+// (lines and points without vn), one per smoothing group (-3 down to -2 - (2^32 - 1)),
+// or one per flat face (from the lowest value up: elements are fewer than 2^32).
 constexpr std::int64_t noNormal = -1;
 
-std::int64_t normalKey(const Corner& corner, ElementKind kind, std::int32_t smoothing, size_t element)
+std::int64_t normalKey(const Corner& corner, ElementKind kind, std::uint32_t smoothing, size_t element)
 {
   if (corner.normal >= 0)
   {
@@ -122,7 +123,7 @@ public:
     this->forEachElement(material,
       [&](size_t element, std::uint32_t begin, std::uint32_t end, ElementKind kind, std::int32_t part)
       {
-        const std::int32_t smoothing = this->Smoothing;
+        const std::uint32_t smoothing = this->Smoothing;
         ids.clear();
         for (std::uint32_t c = begin; c < end; ++c)
         {
@@ -150,6 +151,14 @@ public:
         {
           this->triangle(ids[0], ids[1], ids[2]);
           *trianglePart++ = part;
+        }
+        else if (ids.size() > earClippingLimit)
+        {
+          for (size_t t = 1; t + 1 < ids.size(); ++t) // a fan: the parse has warned
+          {
+            this->triangle(ids[0], ids[t], ids[t + 1]);
+            *trianglePart++ = part;
+          }
         }
         else
         {
@@ -387,7 +396,7 @@ private:
   std::vector<std::int32_t> PointCorner; // the corner a point copies; -1 - v for a bare position
   std::vector<std::int32_t> PointTexcoord;
   std::vector<std::int64_t> PointNormalKey;
-  std::int32_t Smoothing = 0;
+  std::uint32_t Smoothing = 0;
   vtkIdType Triangles = 0;
   vtkIdType Lines = 0;
   vtkIdType LineIds = 0;

@@ -90,6 +90,11 @@ ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const ParseOpt
     total += piece.counts;
     state.update(piece.state);
   }
+  if (const std::string why = beyondLimits(total); !why.empty())
+  {
+    diagnostics.error(0, why);
+    return {};
+  }
   data.positions.resize(3 * total.positions);
   data.texcoords.resize(2 * total.texcoords);
   data.normals.resize(3 * total.normals);

@@ -3,6 +3,7 @@
 #include "LabObjLineReader.h"
 #include "LabObjLines.h"
 #include "LabObjNumbering.h"
+#include "LabTriangulate.h"
 
 #include <cmath>
 #include <cstring>
@@ -11,13 +12,15 @@ namespace lablight::obj
 {
 namespace
 {
-/// The smoothing group `s` gives; `valid` false when the word is neither a number nor off.
-std::int32_t smoothingGroup(std::string_view word, bool& valid)
+/// The smoothing group `s` gives (0: off); `valid` false, and 0, when the word is
+/// neither "off" nor a whole number from 0 to 4294967295 (as exporters write them).
+std::uint32_t smoothingGroup(std::string_view word, bool& valid)
 {
-  long value = 0;
-  const auto [end, status] = std::from_chars(word.data(), word.data() + word.size(), value);
-  valid = word == "off" || (status == std::errc() && end == word.data() + word.size());
-  return static_cast<std::int32_t>(value);
+  std::uint32_t value = 0;
+  const char* last = word.data() + word.size();
+  const auto [end, status] = std::from_chars(word.data(), last, value);
+  valid = word == "off" || (status == std::errc() && end == last);
+  return valid ? value : 0;
 }
 
 class Parser
@@ -92,8 +95,8 @@ public:
       this->State.smoothing = smoothingGroup(group, valid);
       if (!valid)
       {
-        this->Report.warning(
-          this->LineNumber, "expected a smoothing group number or 'off', got '" + std::string(group) + "'");
+        this->Report.warning(this->LineNumber,
+          "expected a smoothing group number (0 to 4294967295) or 'off', got '" + std::string(group) + "'; flat");
       }
       this->stateChanged();
     }
@@ -188,9 +191,10 @@ private:
     const long index = raw < 0 ? static_cast<long>(count) + raw : raw - 1;
     if (index < 0 || index >= static_cast<long>(count))
     {
+      const bool huge = raw == LineReader::tooLarge || raw == -LineReader::tooLarge;
       this->Report.warning(this->LineNumber,
-        "'" + std::string(text) + "': " + what + " index " + std::to_string(raw) + " is out of range (" +
-          std::to_string(count) + " so far); element skipped");
+        "'" + std::string(text) + "': " + what + " index " + (huge ? "of more than 18 digits" : std::to_string(raw)) +
+          " is out of range (" + std::to_string(count) + " so far); element skipped");
       return -1;
     }
     return static_cast<std::int32_t>(index);
@@ -258,6 +262,12 @@ private:
     {
       ++this->Data.skippedElements;
       return;
+    }
+    if (kind == ElementKind::Face && written - first > earClippingLimit)
+    {
+      this->Report.warning(this->LineNumber,
+        "a polygon of " + std::to_string(written - first) + " vertices, more than the " +
+          std::to_string(earClippingLimit) + " that are ear-clipped: triangulated as a fan from its first vertex");
     }
     this->Corners = written;
     const size_t element = this->Start.before.elements + this->Elements++;

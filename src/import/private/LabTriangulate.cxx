@@ -1,5 +1,6 @@
 #include "LabTriangulate.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lablight::obj
@@ -70,39 +71,70 @@ std::vector<Point2> projected(const std::vector<std::array<float, 3>>& corners)
 void triangulatePolygon(const std::vector<std::array<float, 3>>& corners, std::vector<std::uint32_t>& triangles)
 {
   const std::vector<Point2> points = projected(corners);
-  std::vector<std::uint32_t> left(points.size());
-  for (size_t i = 0; i < left.size(); ++i)
+  const auto n = static_cast<std::uint32_t>(points.size());
+  // The vertices left, as a ring; only those that do not turn left can lie inside an
+  // ear of a simple polygon, so only they are tested (a convex polygon tests none).
+  std::vector<std::uint32_t> before(n);
+  std::vector<std::uint32_t> after(n);
+  for (std::uint32_t i = 0; i < n; ++i)
   {
-    left[i] = static_cast<std::uint32_t>(i);
+    before[i] = (i + n - 1) % n;
+    after[i] = (i + 1) % n;
   }
-  size_t i = 0;
-  size_t tried = 0; // ears tried since the last one clipped
-  while (left.size() > 3)
+  const auto turnsLeft = [&](std::uint32_t b) { return cross(points[before[b]], points[b], points[after[b]]) > 0; };
+  std::vector<std::uint32_t> notConvex;
+  std::vector<std::uint8_t> listed(n, 0);
+  std::vector<std::uint8_t> gone(n, 0);
+  const auto listIfNotConvex = [&](std::uint32_t i)
   {
-    const size_t n = left.size();
-    const std::uint32_t a = left[(i + n - 1) % n];
-    const std::uint32_t b = left[i % n];
-    const std::uint32_t c = left[(i + 1) % n];
-    bool ear = cross(points[a], points[b], points[c]) > 0;
-    for (size_t k = 0; ear && k < n; ++k)
+    if (!listed[i] && !turnsLeft(i))
     {
-      const std::uint32_t p = left[k];
-      ear = p == a || p == b || p == c || !inside(points[p], points[a], points[b], points[c]);
+      notConvex.push_back(i);
+      listed[i] = 1;
     }
+  };
+  for (std::uint32_t i = 0; i < n; ++i)
+  {
+    listIfNotConvex(i);
+  }
+  // Past this many tests of a vertex inside an ear (self-crossing polygons can take n^3),
+  // the rest is a fan; simple ones take fewer (4096-point stars and spirals: 0.5 n^2).
+  size_t budget = 2 * size_t(n) * n + 1024;
+  std::uint32_t b = 0;
+  size_t left = n;
+  size_t tried = 0; // ears tried since the last one clipped
+  while (left > 3)
+  {
+    const std::uint32_t a = before[b];
+    const std::uint32_t c = after[b];
+    bool ear = budget > 0 && turnsLeft(b);
+    size_t k = 0;
+    for (; ear && k < notConvex.size(); ++k)
+    {
+      const std::uint32_t p = notConvex[k];
+      ear = gone[p] || p == a || p == b || p == c || !inside(points[p], points[a], points[b], points[c]);
+    }
+    budget -= std::min(budget, k);
     // A polygon with no ear left (degenerate, self-crossing) is finished as a fan.
-    if (ear || tried >= n)
+    if (ear || tried >= left || budget == 0)
     {
       triangles.insert(triangles.end(), { a, b, c });
-      left.erase(left.begin() + static_cast<long>(i % n));
+      gone[b] = 1;
+      after[a] = c;
+      before[c] = a;
+      --left;
       tried = 0;
+      listIfNotConvex(a); // a vertex once listed stays listed: testing it is harmless
+      listIfNotConvex(c);
+      b = c;
     }
     else
     {
-      ++i;
+      b = c;
       ++tried;
     }
-    i %= left.size();
   }
-  triangles.insert(triangles.end(), { left[0], left[1], left[2] });
+  const std::uint32_t first = std::min({ before[b], b, after[b] }); // as the vertices were numbered
+  triangles.insert(triangles.end(), { first, after[first], after[after[first]] });
 }
 }
