@@ -127,39 +127,15 @@ private:
   fs::path TexturePath;
   MapCache Maps;
 };
-}
 
-vtkLabOBJImporter::vtkLabOBJImporter() = default;
-
-vtkLabOBJImporter::~vtkLabOBJImporter()
+/// The work of ImportBegin: the actors and parts of `model`, or an error in `report`.
+void importModel(const fs::path& model, const char* fileNameMTL, const char* texturePath, Diagnostics& report,
+  std::vector<vtkSmartPointer<vtkActor>>& actors, std::vector<Part>& parts)
 {
-  this->SetFileName(nullptr);
-  this->SetFileNameMTL(nullptr);
-  this->SetTexturePath(nullptr);
-}
-
-int vtkLabOBJImporter::ImportBegin()
-{
-  this->ErrorMessage.clear();
-  this->Warnings.clear();
-  this->Details.clear();
-  this->Parts.clear();
-  this->Actors.clear();
-  Diagnostics report;
-  const fs::path model(this->FileName ? this->FileName : "");
-  report.setFile(model.filename().string());
-  const auto finish = [&]()
-  {
-    this->ErrorMessage = report.errorLine();
-    this->Warnings = report.warnings();
-    this->Details = report.details();
-    return report.failed() ? 0 : 1;
-  };
   if (model.empty())
   {
-    report.setFile("vtkLabOBJImporter");
     report.error(0, "no file name given");
-    return finish();
+    return;
   }
   ObjData data;
   {
@@ -167,7 +143,7 @@ int vtkLabOBJImporter::ImportBegin()
     if (std::string why = file.open(model); !why.empty())
     {
       report.error(0, why);
-      return finish();
+      return;
     }
     ParseOptions options;
     options.done = [&file](const char* begin, const char* end) { file.release(begin, end); };
@@ -175,14 +151,14 @@ int vtkLabOBJImporter::ImportBegin()
   }
   if (report.failed())
   {
-    return finish();
+    return;
   }
 
   std::map<std::string, Material> materials;
   bool anyMtl = false;
-  if (this->FileNameMTL && *this->FileNameMTL)
+  if (fileNameMTL && *fileNameMTL)
   {
-    anyMtl = readMtl(this->FileNameMTL, materials, report);
+    anyMtl = readMtl(fileNameMTL, materials, report);
   }
   else
   {
@@ -204,7 +180,7 @@ int vtkLabOBJImporter::ImportBegin()
     }
   }
 
-  ActorMaker maker(report, this->TexturePath);
+  ActorMaker maker(report, texturePath);
   const std::vector<vtkSmartPointer<vtkPolyData>> meshes = buildMeshes(data);
   for (size_t m = 0; m < meshes.size(); ++m)
   {
@@ -219,23 +195,63 @@ int vtkLabOBJImporter::ImportBegin()
     {
       report.warning(data.materialLines[m], "material '" + name + "' is not in the MTL; default material");
     }
-    this->Actors.push_back(maker.make(mesh, found != materials.end() ? found->second : defaultMaterial(name)));
+    actors.push_back(maker.make(mesh, found != materials.end() ? found->second : defaultMaterial(name)));
   }
-  if (this->Actors.empty() && data.elementEnd.empty() && data.skippedElements == 0 && data.numberOfPositions() > 0 &&
+  if (actors.empty() && data.elementEnd.empty() && data.skippedElements == 0 && data.numberOfPositions() > 0 &&
     data.badPositions.empty())
   {
     report.detail(0, "vertices but no elements: imported as a point cloud");
-    this->Actors.push_back(maker.make(buildPointCloud(data), defaultMaterial("")));
+    actors.push_back(maker.make(buildPointCloud(data), defaultMaterial("")));
   }
-  if (this->Actors.empty())
+  if (actors.empty())
   {
     report.error(0,
       data.elementEnd.empty() && data.numberOfPositions() == 0
         ? "no vertices, faces, lines or points to import"
         : "nothing could be imported: every element was skipped");
   }
-  this->Parts = std::move(data.parts);
-  return finish();
+  parts = std::move(data.parts);
+}
+}
+
+vtkLabOBJImporter::vtkLabOBJImporter() = default;
+
+vtkLabOBJImporter::~vtkLabOBJImporter()
+{
+  this->SetFileName(nullptr);
+  this->SetFileNameMTL(nullptr);
+  this->SetTexturePath(nullptr);
+}
+
+int vtkLabOBJImporter::ImportBegin()
+{
+  this->ErrorMessage.clear();
+  this->Warnings.clear();
+  this->Details.clear();
+  this->Parts.clear();
+  this->Actors.clear();
+  Diagnostics report;
+  const fs::path model(this->FileName ? this->FileName : "");
+  report.setFile(model.empty() ? "vtkLabOBJImporter" : model.filename().string());
+  // Nothing thrown leaves Update: an import too large for memory is an error like any other.
+  try
+  {
+    importModel(model, this->FileNameMTL, this->TexturePath, report, this->Actors, this->Parts);
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->Actors.clear();
+    report.error(0, "not enough memory to import it");
+  }
+  catch (const std::exception& e)
+  {
+    this->Actors.clear();
+    report.error(0, std::string("cannot be imported (") + e.what() + ")");
+  }
+  this->ErrorMessage = report.errorLine();
+  this->Warnings = report.warnings();
+  this->Details = report.details();
+  return report.failed() ? 0 : 1;
 }
 
 void vtkLabOBJImporter::ImportActors(vtkRenderer* renderer)
@@ -263,5 +279,9 @@ void vtkLabOBJImporter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "FileNameMTL: " << (this->FileNameMTL ? this->FileNameMTL : "(none)") << "\n";
   os << indent << "TexturePath: " << (this->TexturePath ? this->TexturePath : "(none)") << "\n";
+  os << indent << "ErrorMessage: " << (this->ErrorMessage.empty() ? "(none)" : this->ErrorMessage) << "\n";
+  os << indent << "Warnings: " << this->Warnings.size() << "\n";
+  os << indent << "Details: " << this->Details.size() << "\n";
+  os << indent << "Parts: " << this->Parts.size() << "\n";
   os << indent << "Actors: " << this->Actors.size() << "\n";
 }

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -308,4 +309,21 @@ TEST_F(ObjImporter, NothingToImportIsOneErrorLine)
   auto missing = labtest::import((this->Folder / "none.obj").string());
   EXPECT_EQ(missing->GetErrorMessage(), "none.obj: does not exist");
   EXPECT_TRUE(missing->GetImportedActors().empty());
+}
+
+TEST_F(ObjImporter, PrintSelfShowsEverySetting)
+{
+  vtkNew<vtkLabOBJImporter> importer;
+  importer->SetFileName(this->write("model.obj", std::string(square) + "g wall\nf 1 2 3\nf 1 2 99\n").c_str());
+  importer->SetFileNameMTL("other.mtl");
+  importer->SetTexturePath("maps");
+  importer->Update();
+  std::ostringstream printed;
+  importer->Print(printed);
+  for (const std::string line : { "FileName: " + (this->Folder / "model.obj").string(),
+         std::string("FileNameMTL: other.mtl"), std::string("TexturePath: maps"), std::string("ErrorMessage: (none)"),
+         std::string("Warnings: 2"), std::string("Details: 0"), std::string("Parts: 2"), std::string("Actors: 1") })
+  {
+    EXPECT_NE(printed.str().find(line + "\n"), std::string::npos) << line << " not in\n" << printed.str();
+  }
 }
