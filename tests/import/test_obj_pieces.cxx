@@ -269,3 +269,20 @@ TEST(ObjLimits, CountsBeyondWhatTheArraysIndexAreRefused)
   counts.corners = 715827883;
   EXPECT_EQ(beyondLimits(counts), "715827883 element corners are more than one import holds (715827882)");
 }
+
+// Found by fuzzing: a state said again (usemtl a ... usemtl a) was a second run in one
+// piece, but none across a cut.
+TEST(ObjPieces, AStateSaidAgainIsNoNewRunOnEitherSideOfACut)
+{
+  const std::string body = quad + "usemtl a\nf 1 2 3\nusemtl a\nf 1 3 4\ns 0\ng\nf 2 3 4\n";
+  for (const char* line : { "usemtl a\nf 1 3", "s 0", "g\n" })
+  {
+    SCOPED_TRACE(line);
+    const Parsed got = parseCut(cutAt(body, body.find(line) + 1),
+      std::string(line).substr(0, 2) == "us"     ? "usemtl a\n"
+        : std::string(line).substr(0, 2) == "s " ? "s 0\n"
+                                                 : "g\n");
+    ASSERT_EQ(got.data.runs.size(), 1u);
+    EXPECT_EQ(materialOf(got.data, 2), "a");
+  }
+}

@@ -39,6 +39,26 @@ struct Run
   std::int32_t part;
 };
 
+/// Appends `run` (its firstElement not below the last's) so that runs stay the same
+/// however the text was cut: none empty but the last, none with its predecessor's state.
+inline void addRun(std::vector<Run>& runs, const Run& run)
+{
+  const auto sameState = [](const Run& a, const Run& b)
+  { return a.material == b.material && a.smoothing == b.smoothing && a.part == b.part; };
+  if (!runs.empty() && runs.back().firstElement == run.firstElement)
+  {
+    runs.back() = run; // nothing used the previous state
+    if (runs.size() > 1 && sameState(runs[runs.size() - 2], run))
+    {
+      runs.pop_back();
+    }
+  }
+  else if (runs.empty() || !sameState(runs.back(), run))
+  {
+    runs.push_back(run);
+  }
+}
+
 struct Mtllib
 {
   std::string name; // as written after `mtllib`

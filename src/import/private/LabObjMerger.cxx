@@ -32,8 +32,10 @@ void Merger::add(Piece& piece, const PieceStart& start, Diagnostics& report)
   }
   for (const Run& run : local.runs)
   {
-    this->addRun({ static_cast<std::uint32_t>(run.firstElement + this->Elements), materials[run.material],
-      run.smoothing, parts[run.part] });
+    // A piece's first run holds the state at the cut: the same as the last run's.
+    addRun(this->Data.runs,
+      { static_cast<std::uint32_t>(run.firstElement + this->Elements), materials[run.material], run.smoothing,
+        parts[run.part] });
   }
   this->moveElements(piece, start.before);
   this->addPerVertex(local, start.before.positions);
@@ -50,20 +52,6 @@ void Merger::finish()
   if (!this->Data.colours.empty())
   {
     this->Data.colours.resize(this->Data.positions.size(), 1.0f); // white for the uncoloured last pieces
-  }
-}
-
-/// A piece's first run holds the state at the cut: the same as the last run's.
-void Merger::addRun(const Run& run)
-{
-  Run& last = this->Data.runs.back();
-  if (last.firstElement == run.firstElement)
-  {
-    last = run;
-  }
-  else if (last.material != run.material || last.smoothing != run.smoothing || last.part != run.part)
-  {
-    this->Data.runs.push_back(run);
   }
 }
 

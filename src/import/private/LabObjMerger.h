@@ -20,7 +20,6 @@ public:
   void finish();
 
 private:
-  void addRun(const Run& run);
   void addPerVertex(const ObjData& local, size_t before);
   void moveElements(const Piece& piece, const Counts& before);
 

@@ -302,16 +302,8 @@ private:
 
   void stateChanged()
   {
-    Run& last = this->Data.runs.back();
     this->State.firstElement = static_cast<std::uint32_t>(this->Elements);
-    if (last.firstElement == this->State.firstElement)
-    {
-      last = this->State; // nothing used the previous state
-    }
-    else
-    {
-      this->Data.runs.push_back(this->State);
-    }
+    addRun(this->Data.runs, this->State);
   }
 
 public:
