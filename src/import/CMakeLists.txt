@@ -1,6 +1,7 @@
 vtk_module_add_module(LabLight::Import
   SOURCES
     vtkLabOBJImporter.cxx
+    private/LabActorMaker.cxx
     private/LabMapCache.cxx
     private/LabMappedFile.cxx
     private/LabMtl.cxx

@@ -11,6 +11,10 @@
  * "specularTexture", "normalTexture" (bump or norm) and "emissiveTexture"; the diffuse
  * map is also the actor's texture, which plain VTK shading multiplies in.
  *
+ * Faces are ear-clipped (concave ones and holes joined by a bridge included); one of
+ * more than 4096 vertices is fanned from its first vertex instead, with a warning, so
+ * that the time stays linear in the file. The text is parsed on vtkSMPTools' threads.
+ *
  * Errors: Update never throws or crashes on bad input. When nothing can be imported,
  * GetErrorMessage() is one line, "file: line N: what" (or "file: what"), and no actor
  * is added; after a successful import it is empty. Problems that still let the model

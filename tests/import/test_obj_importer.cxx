@@ -320,7 +320,7 @@ TEST_F(ObjImporter, PrintSelfShowsEverySetting)
   importer->Update();
   std::ostringstream printed;
   importer->Print(printed);
-  for (const std::string line : { "FileName: " + (this->Folder / "model.obj").string(),
+  for (const std::string& line : { "FileName: " + (this->Folder / "model.obj").string(),
          std::string("FileNameMTL: other.mtl"), std::string("TexturePath: maps"), std::string("ErrorMessage: (none)"),
          std::string("Warnings: 2"), std::string("Details: 0"), std::string("Parts: 2"), std::string("Actors: 1") })
   {

@@ -1,5 +1,6 @@
 #include "LabObjMesh.h"
 
+#include "LabObjCells.h"
 #include "LabTriangulate.h"
 
 #include <vtkCellArray.h>
@@ -41,39 +42,6 @@ std::int64_t normalKey(const Corner& corner, ElementKind kind, std::uint32_t smo
   }
   return std::numeric_limits<std::int64_t>::min() + static_cast<std::int64_t>(element);
 }
-
-/// Connectivity of one cell type, written straight into the arrays vtkCellArray keeps.
-struct CellsOut
-{
-  vtkNew<vtkTypeInt32Array> offsets;
-  vtkNew<vtkTypeInt32Array> connectivity;
-  std::int32_t* offset = nullptr;
-  std::int32_t* id = nullptr;
-  std::int32_t written = 0;
-
-  void allocate(vtkIdType cells, vtkIdType ids)
-  {
-    this->offsets->SetNumberOfValues(cells + 1);
-    this->connectivity->SetNumberOfValues(ids);
-    this->offset = this->offsets->GetPointer(0);
-    this->id = this->connectivity->GetPointer(0);
-    *this->offset++ = 0;
-  }
-
-  void add(std::int32_t point)
-  {
-    *this->id++ = point;
-    ++this->written;
-  }
-  void endCell() { *this->offset++ = this->written; }
-
-  vtkSmartPointer<vtkCellArray> cells()
-  {
-    auto array = vtkSmartPointer<vtkCellArray>::New();
-    array->SetData(this->offsets, this->connectivity);
-    return array;
-  }
-};
 
 class MeshBuilder
 {

@@ -1,0 +1,92 @@
+#include "LabActorMaker.h"
+
+#include <vtkActor.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkTexture.h>
+
+namespace fs = std::filesystem;
+
+namespace lablight::obj
+{
+namespace
+{
+struct MapSlot
+{
+  const char* key;     // how MTL files write it
+  const char* sampler; // the property texture name
+  std::string tinyobj::material_t::*file;
+  tinyobj::texture_option_t tinyobj::material_t::*options;
+};
+
+// The maps the lab's shading reads (lab8-lighting.md), under its sampler names.
+const MapSlot mapSlots[] = {
+  { "map_Kd", "diffuseTexture", &tinyobj::material_t::diffuse_texname, &tinyobj::material_t::diffuse_texopt },
+  { "map_Ks", "specularTexture", &tinyobj::material_t::specular_texname, &tinyobj::material_t::specular_texopt },
+  { "bump", "normalTexture", &tinyobj::material_t::bump_texname, &tinyobj::material_t::bump_texopt },
+  { "norm", "normalTexture", &tinyobj::material_t::normal_texname, &tinyobj::material_t::normal_texopt },
+  { "map_Ke", "emissiveTexture", &tinyobj::material_t::emissive_texname, &tinyobj::material_t::emissive_texopt },
+};
+}
+
+ActorMaker::ActorMaker(Diagnostics& diagnostics, const char* texturePath)
+  : Report(diagnostics)
+  , TexturePath(texturePath ? texturePath : "")
+{
+}
+
+vtkSmartPointer<vtkActor> ActorMaker::make(vtkPolyData* mesh, const Material& material)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  const tinyobj::material_t& values = material.values;
+  vtkProperty* property = actor->GetProperty();
+  property->SetMaterialName(values.name.c_str());
+  property->SetDiffuseColor(values.diffuse[0], values.diffuse[1], values.diffuse[2]);
+  property->SetSpecularColor(values.specular[0], values.specular[1], values.specular[2]);
+  property->SetSpecular(1.0);                   // VTK's default 0 would scale Ks away
+  property->SetSpecularPower(values.shininess); // as written: the lab's shader clamps it
+  property->SetOpacity(values.dissolve);
+  property->SetEmissiveFactor(values.emission[0], values.emission[1], values.emission[2]);
+  for (const MapSlot& slot : mapSlots)
+  {
+    const std::string& name = values.*slot.file;
+    if (name.empty() || property->GetTexture(slot.sampler))
+    {
+      continue;
+    }
+    if (vtkTexture* texture = this->map(values.name, slot.key, name, material.folder, values.*slot.options))
+    {
+      property->SetTexture(slot.sampler, texture);
+      if (slot.file == &tinyobj::material_t::diffuse_texname)
+      {
+        actor->SetTexture(texture); // what plain VTK shading multiplies in
+      }
+    }
+  }
+  return actor;
+}
+
+vtkTexture* ActorMaker::map(const std::string& material, const char* key, const std::string& name,
+  const fs::path& folder, const tinyobj::texture_option_t& options)
+{
+  const std::string where = "material '" + material + "': " + key + " '" + name + "' ";
+  const fs::path file = findMap(name, folder, this->TexturePath);
+  if (file.empty())
+  {
+    this->Report.warning(0, where + "not found; the material keeps its colours");
+    return nullptr;
+  }
+  std::string why;
+  vtkTexture* texture = this->Maps.texture(file, options, why);
+  if (!texture)
+  {
+    this->Report.warning(0, where + why + "; the material keeps its colours");
+  }
+  return texture;
+}
+}
