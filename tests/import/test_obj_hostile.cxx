@@ -190,3 +190,14 @@ TEST_F(ObjHostile, IndicesBeyondTheFileAreRefusedWithAWarning)
       noMtllib }));
   EXPECT_EQ(labtest::meshOf(importer, 0)->GetNumberOfPolys(), 1);
 }
+
+// Found by fuzzing: with no corner in the whole file, the face took the address of the
+// first element of an empty array (UBSan: reference binding to null pointer).
+TEST_F(ObjHostile, FacesWithNoCornersAreSkippedWithAWarning)
+{
+  auto importer = this->importText("v 0 0 0\nf\nl\n");
+  EXPECT_EQ(importer->GetErrorMessage(), "model.obj: nothing could be imported: every element was skipped");
+  EXPECT_EQ(importer->GetWarnings(),
+    (std::vector<std::string>{ "model.obj: line 2: needs at least 3 vertices, got 0; element skipped",
+      "model.obj: line 3: needs at least 2 vertices, got 0; element skipped", noMtllib }));
+}

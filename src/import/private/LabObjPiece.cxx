@@ -59,11 +59,12 @@ public:
     }
     else if (keyword == "vt")
     {
-      this->numbers(in, &this->Shared.texcoords[2 * (this->Start.before.texcoords + this->Texcoords++)], 1, 2, "vt");
+      this->numbers(
+        in, this->Shared.texcoords.data() + 2 * (this->Start.before.texcoords + this->Texcoords++), 1, 2, "vt");
     }
     else if (keyword == "vn")
     {
-      this->numbers(in, &this->Shared.normals[3 * (this->Start.before.normals + this->Normals++)], 3, 3, "vn");
+      this->numbers(in, this->Shared.normals.data() + 3 * (this->Start.before.normals + this->Normals++), 3, 3, "vn");
     }
     else if (keyword == "f")
     {
@@ -138,7 +139,7 @@ private:
       this->Report.warning(this->LineNumber, "coordinate is not a finite number");
     }
     const size_t index = this->Positions++; // of the piece's own
-    float* position = &this->Shared.positions[3 * (this->Start.before.positions + index)];
+    float* position = this->Shared.positions.data() + 3 * (this->Start.before.positions + index);
     for (int i = 0; i < 3; ++i)
     {
       position[i] = usable ? value[i] : 0.0f;
@@ -212,7 +213,7 @@ private:
 
   void element(LineReader& in, ElementKind kind, size_t least)
   {
-    Corner* corners = &this->Shared.corners[this->Start.before.corners];
+    Corner* corners = this->Shared.corners.data() + this->Start.before.corners; // none at all for a bare `f`
     const size_t first = this->Corners;
     size_t written = first;
     const size_t positions = this->Start.before.positions + this->Positions;
