@@ -1,6 +1,5 @@
 #include "vtkLabEGLRenderWindow.h"
 
-#include "LabGlewWithoutGlx.h"
 
 #include <vtkObjectFactory.h>
 
@@ -67,10 +66,6 @@ vtkLabEGLRenderWindow::~vtkLabEGLRenderWindow()
 
 bool vtkLabEGLRenderWindow::CreateContext(std::string& why)
 {
-  if (!lablight::glewWithoutGlxActive(why))
-  {
-    return false;
-  }
   EGLDisplay display = openDisplay();
   if (display == EGL_NO_DISPLAY)
   {

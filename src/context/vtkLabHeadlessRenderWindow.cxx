@@ -1,5 +1,7 @@
 #include "vtkLabHeadlessRenderWindow.h"
 
+#include "LabGlewWithoutGlx.h"
+
 vtkLabHeadlessRenderWindow::vtkLabHeadlessRenderWindow()
 {
   // No default framebuffer is ever shown: VTK renders into its own framebuffer objects.
@@ -34,6 +36,11 @@ void vtkLabHeadlessRenderWindow::Initialize()
     return;
   }
   std::string why;
+  if (!lablight::glewWithoutGlxActive(why))
+  {
+    this->StartError = why;
+    return;
+  }
   if (!this->CreateContext(why))
   {
     this->DestroyContext();

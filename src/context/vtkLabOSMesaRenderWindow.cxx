@@ -1,6 +1,5 @@
 #include "vtkLabOSMesaRenderWindow.h"
 
-#include "LabGlewWithoutGlx.h"
 #include "LabOSMesa.h"
 
 #include <vtkObjectFactory.h>
@@ -45,10 +44,6 @@ vtkLabOSMesaRenderWindow::~vtkLabOSMesaRenderWindow()
 
 bool vtkLabOSMesaRenderWindow::CreateContext(std::string& why)
 {
-  if (!lablight::glewWithoutGlxActive(why))
-  {
-    return false;
-  }
   if (!lablight::osmesaPreloaded() || !osmesa().complete())
   {
     why = std::string(lablight::osmesaLibrary) +
