@@ -1,6 +1,7 @@
 // vtkLabOBJImporter on small files written by each test: MTL values and maps, texture
 // paths, normals, colours, parts and bad input.
 #include "LabImportSummary.h"
+#include "LabObjTestFolder.h"
 #include "LabTestSupport.h"
 
 #include <vtkActor.h>
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -26,27 +28,9 @@ namespace
 {
 const char* square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
 
-class ObjImporter : public testing::Test
+class ObjImporter : public labtest::ObjTestFolder
 {
 protected:
-  void SetUp() override
-  {
-    const auto* test = testing::UnitTest::GetInstance()->current_test_info();
-    this->Folder =
-      fs::temp_directory_path() / (std::string("lablight-") + test->name() + "-" + std::to_string(::getpid()));
-    fs::remove_all(this->Folder);
-    fs::create_directories(this->Folder);
-  }
-  void TearDown() override { fs::remove_all(this->Folder); }
-
-  std::string write(const std::string& name, const std::string& text)
-  {
-    const fs::path path = this->Folder / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
-
   /// A 2x2 PNG whose red channel is `red`.
   void image(const std::string& name, std::uint8_t red)
   {
@@ -58,13 +42,6 @@ protected:
     fs::create_directories((this->Folder / name).parent_path());
     labtest::writePng(picture, (this->Folder / name).string());
   }
-
-  vtkSmartPointer<vtkLabOBJImporter> importText(const std::string& obj)
-  {
-    return labtest::import(this->write("model.obj", obj));
-  }
-
-  fs::path Folder;
 };
 
 std::array<double, 3> colour(const double* c)
@@ -332,4 +309,21 @@ TEST_F(ObjImporter, NothingToImportIsOneErrorLine)
   auto missing = labtest::import((this->Folder / "none.obj").string());
   EXPECT_EQ(missing->GetErrorMessage(), "none.obj: does not exist");
   EXPECT_TRUE(missing->GetImportedActors().empty());
+}
+
+TEST_F(ObjImporter, PrintSelfShowsEverySetting)
+{
+  vtkNew<vtkLabOBJImporter> importer;
+  importer->SetFileName(this->write("model.obj", std::string(square) + "g wall\nf 1 2 3\nf 1 2 99\n").c_str());
+  importer->SetFileNameMTL("other.mtl");
+  importer->SetTexturePath("maps");
+  importer->Update();
+  std::ostringstream printed;
+  importer->Print(printed);
+  for (const std::string line : { "FileName: " + (this->Folder / "model.obj").string(),
+         std::string("FileNameMTL: other.mtl"), std::string("TexturePath: maps"), std::string("ErrorMessage: (none)"),
+         std::string("Warnings: 2"), std::string("Details: 0"), std::string("Parts: 2"), std::string("Actors: 1") })
+  {
+    EXPECT_NE(printed.str().find(line + "\n"), std::string::npos) << line << " not in\n" << printed.str();
+  }
 }

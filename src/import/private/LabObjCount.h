@@ -4,17 +4,15 @@
 #ifndef LabObjCount_h
 #define LabObjCount_h
 
-#include "LabObjParse.h"
+#include "LabObjData.h"
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace lablight::obj
 {
-/// Bytes of text between calls to a TextDone.
-constexpr std::ptrdiff_t releaseEvery = 8 << 20;
-
 struct Counts
 {
   size_t positions = 0; // exact: every `v`, `vt`, `vn` line keeps its slot
@@ -47,6 +45,10 @@ struct PieceCount
 };
 
 PieceCount count(std::string_view piece, const TextDone& done);
+
+/// Why a file with these counts cannot be imported (the arrays index with 32 bits, and
+/// a face's n corners become up to 3n point ids), or empty when it can.
+std::string beyondLimits(const Counts& total);
 }
 
 #endif

@@ -1,22 +1,26 @@
 #include "LabObjPiece.h"
 
 #include "LabObjLineReader.h"
+#include "LabObjLines.h"
+#include "LabObjNumbering.h"
+#include "LabTriangulate.h"
 
 #include <cmath>
 #include <cstring>
-#include <map>
 
 namespace lablight::obj
 {
 namespace
 {
-/// The smoothing group `s` gives; `valid` false when the word is neither a number nor off.
-std::int32_t smoothingGroup(std::string_view word, bool& valid)
+/// The smoothing group `s` gives (0: off); `valid` false, and 0, when the word is
+/// neither "off" nor a whole number from 0 to 4294967295 (as exporters write them).
+std::uint32_t smoothingGroup(std::string_view word, bool& valid)
 {
-  long value = 0;
-  const auto [end, status] = std::from_chars(word.data(), word.data() + word.size(), value);
-  valid = word == "off" || (status == std::errc() && end == word.data() + word.size());
-  return static_cast<std::int32_t>(value);
+  std::uint32_t value = 0;
+  const char* last = word.data() + word.size();
+  const auto [end, status] = std::from_chars(word.data(), last, value);
+  valid = word == "off" || (status == std::errc() && end == last);
+  return valid ? value : 0;
 }
 
 class Parser
@@ -27,10 +31,10 @@ public:
     , Shared(shared)
     , Data(piece.local)
     , Report(piece.report)
+    , Materials(withNone(piece.local.materialNames))
+    , Parts(withNone(piece.local.parts))
   {
-    this->Data.materialNames.push_back("");
-    this->Data.materialLines.push_back(0);
-    this->Data.parts.push_back({});
+    this->Data.materialLines.assign(1, 0);
     // The state at the cut, as the earlier pieces' last lines left it.
     const CutState& state = start.state;
     this->Object = std::string(state.object.value_or(""));
@@ -91,8 +95,8 @@ public:
       this->State.smoothing = smoothingGroup(group, valid);
       if (!valid)
       {
-        this->Report.warning(
-          this->LineNumber, "expected a smoothing group number or 'off', got '" + std::string(group) + "'");
+        this->Report.warning(this->LineNumber,
+          "expected a smoothing group number (0 to 4294967295) or 'off', got '" + std::string(group) + "'; flat");
       }
       this->stateChanged();
     }
@@ -187,9 +191,10 @@ private:
     const long index = raw < 0 ? static_cast<long>(count) + raw : raw - 1;
     if (index < 0 || index >= static_cast<long>(count))
     {
+      const bool huge = raw == LineReader::tooLarge || raw == -LineReader::tooLarge;
       this->Report.warning(this->LineNumber,
-        "'" + std::string(text) + "': " + what + " index " + std::to_string(raw) + " is out of range (" +
-          std::to_string(count) + " so far); element skipped");
+        "'" + std::string(text) + "': " + what + " index " + (huge ? "of more than 18 digits" : std::to_string(raw)) +
+          " is out of range (" + std::to_string(count) + " so far); element skipped");
       return -1;
     }
     return static_cast<std::int32_t>(index);
@@ -258,32 +263,41 @@ private:
       ++this->Data.skippedElements;
       return;
     }
+    if (kind == ElementKind::Face && written - first > earClippingLimit)
+    {
+      this->Report.warning(this->LineNumber,
+        "a polygon of " + std::to_string(written - first) + " vertices, more than the " +
+          std::to_string(earClippingLimit) + " that are ear-clipped: triangulated as a fan from its first vertex");
+    }
     this->Corners = written;
     const size_t element = this->Start.before.elements + this->Elements++;
     this->Shared.elementEnd[element] = static_cast<std::uint32_t>(this->Start.before.corners + written);
     this->Shared.elementKind[element] = kind;
   }
 
+  /// The names a piece starts with: number 0 for "no material" and "no part" given.
+  template <typename Name>
+  static std::vector<Name>& withNone(std::vector<Name>& names)
+  {
+    names.assign(1, Name{});
+    return names;
+  }
+
   std::int32_t material(const std::string& name)
   {
-    auto [at, added] = this->Materials.emplace(name, static_cast<std::int32_t>(this->Data.materialNames.size()));
+    bool added = false;
+    const std::int32_t number = this->Materials.number(name, added);
     if (added)
     {
-      this->Data.materialNames.push_back(name);
       this->Data.materialLines.push_back(this->LineNumber);
     }
-    return at->second;
+    return number;
   }
 
   std::int32_t part()
   {
-    auto [at, added] = this->Parts.emplace(
-      std::make_pair(this->Object, this->Group), static_cast<std::int32_t>(this->Data.parts.size()));
-    if (added)
-    {
-      this->Data.parts.push_back({ this->Object, this->Group });
-    }
-    return at->second;
+    bool added = false;
+    return this->Parts.number({ this->Object, this->Group }, added);
   }
 
   void stateChanged()
@@ -315,10 +329,10 @@ private:
   size_t Texcoords = 0;
   size_t Normals = 0;
   Run State{ 0, 0, 0, 0 };
+  Numbering<std::string> Materials;
+  Numbering<Part, PartOrder> Parts;
   std::string Object;
   std::string Group;
-  std::map<std::string, std::int32_t> Materials{ { "", 0 } };
-  std::map<std::pair<std::string, std::string>, std::int32_t> Parts{ { {}, 0 } };
   long LineNumber = 0;
 };
 }
@@ -326,23 +340,13 @@ private:
 void parsePiece(std::string_view text, const PieceStart& start, ObjData& shared, Piece& piece, const TextDone& done)
 {
   Parser parser(start, shared, piece);
-  const char* at = text.data();
-  const char* released = at;
-  const char* end = at + text.size();
-  long lineNumber = start.before.lines;
-  while (at < end)
-  {
-    const char* lineEnd = static_cast<const char*>(std::memchr(at, '\n', static_cast<size_t>(end - at)));
-    lineEnd = lineEnd ? lineEnd : end;
-    LineReader in(at, lineEnd);
-    parser.line(in, ++lineNumber);
-    at = lineEnd + 1;
-    if (done && at - released > releaseEvery)
+  forEachLine(text, start.before.lines + 1, done,
+    [&parser](const char* at, const char* lineEnd, long number)
     {
-      done(released, at);
-      released = at;
-    }
-  }
+      LineReader in(at, lineEnd);
+      parser.line(in, number);
+      return true;
+    });
   piece.elements = parser.elements();
   piece.corners = parser.corners();
 }
