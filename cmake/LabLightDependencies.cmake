@@ -28,6 +28,10 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# Textures and baselines are decoded with libpng and libjpeg-turbo directly (VTK's readers
+# let libpng's longjmp kill the process on a corrupt file): the same libraries VTK links.
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 # GoogleTest is found in tests/, Google Benchmark in bench/: only when they are built.

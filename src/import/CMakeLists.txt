@@ -1,6 +1,7 @@
 vtk_module_add_module(LabLight::Import
   SOURCES
     vtkLabOBJImporter.cxx
+    private/LabImageFile.cxx
     private/LabMapCache.cxx
     private/LabMappedFile.cxx
     private/LabMtl.cxx
@@ -15,5 +16,6 @@ vtk_module_add_module(LabLight::Import
   NOWRAP_HEADERS LabObjPart.h)
 # The parser's and the map loader's headers (private/) are not installed.
 vtk_module_include(LabLight::Import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)
-# tinyobjloader only reads MTL files inside the module: none of its headers is installed.
-vtk_module_link(LabLight::Import PRIVATE tinyobjloader::tinyobjloader)
+# tinyobjloader (MTL files), libpng and libjpeg (maps) are used inside the module only:
+# none of their headers is installed.
+vtk_module_link(LabLight::Import PRIVATE tinyobjloader::tinyobjloader PNG::PNG JPEG::JPEG)

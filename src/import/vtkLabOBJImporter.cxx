@@ -62,9 +62,10 @@ const MapSlot mapSlots[] = {
 class ActorMaker
 {
 public:
-  ActorMaker(Diagnostics& diagnostics, const char* texturePath)
+  ActorMaker(Diagnostics& diagnostics, const char* texturePath, MapRules rules)
     : Report(diagnostics)
     , TexturePath(texturePath ? texturePath : "")
+    , Maps(std::move(rules))
   {
   }
 
@@ -135,6 +136,7 @@ vtkLabOBJImporter::~vtkLabOBJImporter()
   this->SetFileName(nullptr);
   this->SetFileNameMTL(nullptr);
   this->SetTexturePath(nullptr);
+  this->SetTextureRoot(nullptr);
 }
 
 int vtkLabOBJImporter::ImportBegin()
@@ -201,7 +203,7 @@ int vtkLabOBJImporter::ImportBegin()
     }
   }
 
-  ActorMaker maker(report, this->TexturePath);
+  ActorMaker maker(report, this->TexturePath, { this->MaxTexturePixels, this->TextureRoot ? this->TextureRoot : "" });
   const std::vector<vtkSmartPointer<vtkPolyData>> meshes = buildMeshes(data);
   for (size_t m = 0; m < meshes.size(); ++m)
   {
@@ -260,5 +262,7 @@ void vtkLabOBJImporter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "FileNameMTL: " << (this->FileNameMTL ? this->FileNameMTL : "(none)") << "\n";
   os << indent << "TexturePath: " << (this->TexturePath ? this->TexturePath : "(none)") << "\n";
+  os << indent << "MaxTexturePixels: " << this->MaxTexturePixels << "\n";
+  os << indent << "TextureRoot: " << (this->TextureRoot ? this->TextureRoot : "(none)") << "\n";
   os << indent << "Actors: " << this->Actors.size() << "\n";
 }

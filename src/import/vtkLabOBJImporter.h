@@ -14,7 +14,7 @@
  * Errors: Update never throws or crashes on bad input. When nothing can be imported,
  * GetErrorMessage() is one line, "file: line N: what" (or "file: what"), and no actor
  * is added; after a successful import it is empty. Problems that still let the model
- * through (a missing MTL or map, a bad face) are GetWarnings(), one line each; skipped
+ * through (a missing, corrupt, too large or refused map, a bad face) are GetWarnings(), one line each; skipped
  * unknown keys are GetDetails(), for verbose logging. Nothing is printed.
  */
 #ifndef vtkLabOBJImporter_h
@@ -46,6 +46,16 @@ public:
   /// A folder where maps are looked for when they are not beside their MTL file.
   vtkSetStringMacro(TexturePath);
   vtkGetStringMacro(TexturePath);
+  /// The largest map, in pixels (width x height), read from its header before it is
+  /// decoded: a larger one is refused with a warning. Default 268435456 (16384x16384,
+  /// 1 GiB as RGBA).
+  static constexpr vtkIdType DefaultMaxTexturePixels = vtkIdType(16384) * 16384;
+  vtkSetClampMacro(MaxTexturePixels, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaxTexturePixels, vtkIdType);
+  /// When set, a map whose file lies outside this folder (once `..` and symbolic links
+  /// are resolved) is refused with a warning: for services that render uploaded models.
+  vtkSetStringMacro(TextureRoot);
+  vtkGetStringMacro(TextureRoot);
 
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
   const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
@@ -71,6 +81,8 @@ private:
   char* FileName = nullptr;
   char* FileNameMTL = nullptr;
   char* TexturePath = nullptr;
+  vtkIdType MaxTexturePixels = DefaultMaxTexturePixels;
+  char* TextureRoot = nullptr;
   std::string ErrorMessage;
   std::vector<std::string> Warnings;
   std::vector<std::string> Details;

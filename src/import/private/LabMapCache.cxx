@@ -1,8 +1,12 @@
 #include "LabMapCache.h"
 
+#include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkImageReader2.h>
 #include <vtkImageReader2Factory.h>
+#include <vtkInformation.h>
+#include <vtkNew.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTexture.h>
 #include <vtkTransform.h>
 
@@ -12,22 +16,108 @@ namespace lablight::obj
 {
 namespace
 {
-vtkSmartPointer<vtkImageData> readImage(const std::string& file)
+namespace fs = std::filesystem;
+
+// The formats other than PNG and JPEG that maps are read in, by VTK's readers. Others
+// that VTK's factory knows (MetaImage, DICOM, ...) are no texture formats, and some name
+// further files that could lie outside the texture root.
+bool isMapReader(vtkImageReader2* reader)
 {
+  for (const char* name : { "vtkBMPReader", "vtkTGAReader", "vtkTIFFReader", "vtkPNMReader", "vtkHDRReader" })
+  {
+    if (reader->IsA(name))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// A VTK reader's errors, kept from the output window: the map's warning says it once.
+class ErrorCatcher : public vtkCommand
+{
+public:
+  static ErrorCatcher* New() { return new ErrorCatcher; }
+  void Execute(vtkObject*, unsigned long, void*) override { this->Caught = true; }
+  bool Caught = false;
+};
+
+DecodedImage readWithVtk(const std::string& file, std::int64_t maxPixels)
+{
+  DecodedImage result;
+  result.problem = "cannot be read as an image";
   vtkSmartPointer<vtkImageReader2> reader;
   reader.TakeReference(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
-  if (!reader)
+  if (!reader || !isMapReader(reader))
   {
-    return nullptr;
+    return result;
   }
+  vtkNew<ErrorCatcher> errors;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
   reader->SetFileName(file.c_str());
+  reader->UpdateInformation();
+  int extent[6];
+  reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  const std::int64_t width = std::int64_t(extent[1]) - extent[0] + 1;
+  const std::int64_t height = std::int64_t(extent[3]) - extent[2] + 1;
+  const std::int64_t depth = std::int64_t(extent[5]) - extent[4] + 1;
+  if (errors->Caught || width < 1 || height < 1 || depth != 1)
+  {
+    return result;
+  }
+  if (width * height > maxPixels) // before the reader allocates them
+  {
+    result.tooLarge = true;
+    result.problem = "declares " + std::to_string(width) + "x" + std::to_string(height) +
+      " pixels, above the limit of " + std::to_string(maxPixels);
+    return result;
+  }
   reader->Update();
   vtkImageData* image = reader->GetOutput();
-  if (reader->GetErrorCode() != 0 || image->GetNumberOfPoints() == 0)
+  if (errors->Caught || reader->GetErrorCode() != 0 || image->GetNumberOfPoints() == 0)
   {
-    return nullptr;
+    return result;
   }
-  return image;
+  result.image = image;
+  result.problem.clear();
+  return result;
+}
+
+DecodedImage readImage(const std::string& file, std::int64_t maxPixels)
+{
+  switch (sniffImageFormat(file))
+  {
+    case ImageFormat::Png:
+      return decodePng(file, maxPixels);
+    case ImageFormat::Jpeg:
+      return decodeJpeg(file, maxPixels);
+    case ImageFormat::Other:
+      return readWithVtk(file, maxPixels);
+    case ImageFormat::Unreadable:
+      break;
+  }
+  DecodedImage unreadable;
+  unreadable.problem = "cannot be read as an image";
+  return unreadable;
+}
+
+// Whether `file` is `root` or below it, both free of links and `..`.
+bool inside(const fs::path& file, const fs::path& root)
+{
+  auto part = file.begin();
+  for (const fs::path& rootPart : root)
+  {
+    if (rootPart.empty())
+    {
+      continue; // a trailing separator
+    }
+    if (part == file.end() || *part != rootPart)
+    {
+      return false;
+    }
+    ++part;
+  }
+  return true;
 }
 
 bool transformed(const tinyobj::texture_option_t& options)
@@ -43,6 +133,35 @@ bool transformed(const tinyobj::texture_option_t& options)
 }
 }
 
+MapCache::MapCache(MapRules rules)
+  : Rules(std::move(rules))
+{
+  if (!this->Rules.root.empty())
+  {
+    std::error_code error;
+    this->Root = fs::weakly_canonical(fs::absolute(this->Rules.root, error), error);
+  }
+}
+
+std::string MapCache::refusal(const fs::path& file) const
+{
+  if (this->Rules.root.empty())
+  {
+    return {};
+  }
+  std::error_code error;
+  const fs::path resolved = fs::canonical(file, error);
+  if (error)
+  {
+    return "cannot be resolved (" + error.message() + ")";
+  }
+  if (this->Root.empty() || !inside(resolved, this->Root))
+  {
+    return "is outside the texture root '" + this->Rules.root.string() + "'";
+  }
+  return {};
+}
+
 vtkTexture* MapCache::texture(
   const std::filesystem::path& file, const tinyobj::texture_option_t& options, std::string& why)
 {
@@ -50,11 +169,19 @@ vtkTexture* MapCache::texture(
   auto image = this->Images.find(path);
   if (image == this->Images.end())
   {
-    image = this->Images.emplace(path, readImage(path)).first;
+    Image read;
+    read.why = this->refusal(file);
+    if (read.why.empty())
+    {
+      DecodedImage decoded = readImage(path, this->Rules.maxPixels);
+      read.data = decoded.image;
+      read.why = decoded.problem;
+    }
+    image = this->Images.emplace(path, std::move(read)).first;
   }
-  if (!image->second)
+  if (!image->second.data)
   {
-    why = "cannot be read as an image";
+    why = image->second.why;
     return nullptr;
   }
   std::ostringstream key;
@@ -67,7 +194,7 @@ vtkTexture* MapCache::texture(
   if (!texture)
   {
     texture = vtkSmartPointer<vtkTexture>::New();
-    texture->SetInputData(image->second);
+    texture->SetInputData(image->second.data);
     texture->InterpolateOn();
     texture->MipmapOn();
     texture->SetRepeat(!options.clamp);

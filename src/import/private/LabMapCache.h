@@ -3,10 +3,13 @@
 #ifndef LabMapCache_h
 #define LabMapCache_h
 
+#include "LabImageFile.h"
+
 #include <tiny_obj_loader.h>
 
 #include <vtkSmartPointer.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -16,17 +19,37 @@ class vtkTexture;
 
 namespace lablight::obj
 {
+/// Which maps may be read: at most `maxPixels` each, and only inside `root` when given.
+struct MapRules
+{
+  std::int64_t maxPixels = 0;
+  std::filesystem::path root; // empty: anywhere
+};
+
 class MapCache
 {
 public:
+  explicit MapCache(MapRules rules);
+
   /// The texture of this image file with these options (-s and -o become its
-  /// transform, -clamp its edge clamping); null, with `why` set, when it cannot be read.
+  /// transform, -clamp its edge clamping); null, with `why` set, when it cannot be read
+  /// or the rules refuse it.
   vtkTexture* texture(const std::filesystem::path& file, const tinyobj::texture_option_t& options, std::string& why);
 
   size_t numberOfImages() const { return this->Images.size(); }
 
 private:
-  std::map<std::string, vtkSmartPointer<vtkImageData>> Images; // null: unreadable
+  struct Image
+  {
+    vtkSmartPointer<vtkImageData> data; // null: unreadable or refused, as `why` says
+    std::string why;
+  };
+  /// Why the rules refuse this file, or empty.
+  std::string refusal(const std::filesystem::path& file) const;
+
+  MapRules Rules;
+  std::filesystem::path Root; // the root with links resolved, when given
+  std::map<std::string, Image> Images;
   std::map<std::string, vtkSmartPointer<vtkTexture>> Textures;
 };
 }

@@ -1,0 +1,44 @@
+// Decoding PNG and JPEG files without crashing on hostile ones: libpng and libjpeg-turbo
+// with error handlers that return (VTK's readers let libpng's longjmp kill the process),
+// the declared size checked against a pixel limit before anything is allocated.
+#ifndef LabImageFile_h
+#define LabImageFile_h
+
+#include "LabLightImportModule.h"
+
+#include <vtkImageData.h>
+#include <vtkSmartPointer.h>
+
+#include <cstdint>
+#include <string>
+
+namespace lablight
+{
+enum class ImageFormat
+{
+  Png,
+  Jpeg,
+  Other, // neither signature: left to VTK's readers
+  Unreadable
+};
+
+/// The format a file's first bytes say.
+LABLIGHTIMPORT_EXPORT ImageFormat sniffImageFormat(const std::string& path);
+
+struct DecodedImage
+{
+  vtkSmartPointer<vtkImageData> image; // 8 bits per channel, 1 to 4 channels, row 0 at the bottom (VTK's)
+  std::string problem;                 // empty when decoded, else one phrase: "IHDR: CRC error"
+  int width = 0;                       // as the header declares, once it could be read
+  int height = 0;
+  bool tooLarge = false; // refused before decoding: above maxPixels (a header that declares more
+                         // than the file can hold is a problem too, but not this)
+};
+
+/// Decodes a PNG (16-bit channels become 8, palettes RGB, transparency alpha).
+LABLIGHTIMPORT_EXPORT DecodedImage decodePng(const std::string& path, std::int64_t maxPixels);
+/// Decodes a baseline or grey JPEG; a truncated one is a problem, not a grey-padded image.
+LABLIGHTIMPORT_EXPORT DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels);
+}
+
+#endif
