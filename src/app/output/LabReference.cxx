@@ -1,9 +1,10 @@
 #include "LabReference.h"
 
+#include "LabImageFile.h"
+
 #include <vtkImageDifference.h>
 #include <vtkImageExtractComponents.h>
 #include <vtkNew.h>
-#include <vtkPNGReader.h>
 
 #include <filesystem>
 
@@ -18,28 +19,42 @@ ReferenceComparison compareWithReference(vtkImageData* render, const std::string
     result.baselineMissing = true;
     return result;
   }
-  vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(baseline.c_str()))
+  if (sniffImageFormat(baseline) != ImageFormat::Png)
   {
     result.unreadable = true;
     result.problem = baseline + ": not a PNG that can be read";
     return result;
   }
-  reader->SetFileName(baseline.c_str());
-  reader->Update();
   int have[3];
-  int want[3];
   render->GetDimensions(have);
-  reader->GetOutput()->GetDimensions(want);
-  if (have[0] != want[0] || have[1] != want[1])
+  const auto sizesDiffer = [&](int width, int height)
   {
     result.problem = "the render is " + std::to_string(have[0]) + "x" + std::to_string(have[1]) + ", the baseline " +
-      std::to_string(want[0]) + "x" + std::to_string(want[1]);
+      std::to_string(width) + "x" + std::to_string(height);
+    return result;
+  };
+  // A baseline larger than the render cannot match: its header is enough to say so.
+  const DecodedImage decoded = decodePng(baseline, std::int64_t(have[0]) * have[1]);
+  if (decoded.tooLarge)
+  {
+    return sizesDiffer(decoded.width, decoded.height);
+  }
+  if (!decoded.image)
+  {
+    result.unreadable = true;
+    result.problem = baseline + ": " + decoded.problem;
     return result;
   }
+  vtkImageData* image = decoded.image;
+  int want[3];
+  image->GetDimensions(want);
+  if (have[0] != want[0] || have[1] != want[1])
+  {
+    return sizesDiffer(want[0], want[1]);
+  }
   vtkNew<vtkImageExtractComponents> rgb; // a grey or RGBA baseline is compared as RGB
-  rgb->SetInputConnection(reader->GetOutputPort());
-  if (reader->GetOutput()->GetNumberOfScalarComponents() >= 3)
+  rgb->SetInputData(image);
+  if (image->GetNumberOfScalarComponents() >= 3)
   {
     rgb->SetComponents(0, 1, 2);
   }

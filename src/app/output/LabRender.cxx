@@ -10,6 +10,9 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include <vtkUnsignedCharArray.h>
+
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -32,6 +35,8 @@ std::string importActors(
   }
   vtkNew<vtkLabOBJImporter> importer;
   importer->SetFileName(path.c_str());
+  importer->SetMaxTexturePixels(log.maxTexturePixels);
+  importer->SetTextureRoot(log.textureRoot.empty() ? nullptr : log.textureRoot.c_str());
   importer->SetRenderWindow(renderer->GetRenderWindow());
   importer->Update();
   const auto print = [](const std::vector<std::string>& lines)
@@ -57,6 +62,47 @@ std::string importActors(
   return {};
 }
 
+namespace
+{
+std::string cannotWrite(const std::string& path, int error)
+{
+  return path + ": cannot be written (" + std::strerror(error) + ")";
+}
+
+fs::path folderOf(const std::string& path)
+{
+  const fs::path folder = fs::path(path).parent_path();
+  return folder.empty() ? fs::path(".") : folder;
+}
+
+// Writes all the bytes and flushes them to the disk (a full disk shows here); returns errno or 0.
+int writeAll(int fd, const unsigned char* bytes, size_t size)
+{
+  while (size > 0)
+  {
+    const ssize_t written = ::write(fd, bytes, size);
+    if (written < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (written <= 0)
+    {
+      return written < 0 ? errno : ENOSPC;
+    }
+    bytes += written;
+    size -= static_cast<size_t>(written);
+  }
+  return fsync(fd) == 0 ? 0 : errno;
+}
+
+// A name beside the target for a moment, when the target exists (linkat cannot replace it).
+std::string hiddenName(const std::string& path)
+{
+  const fs::path target(path);
+  return (folderOf(path) / ("." + target.filename().string() + "." + std::to_string(getpid()) + ".tmp")).string();
+}
+}
+
 PngOutput::PngOutput(std::string path)
   : Path(std::move(path))
 {
@@ -64,9 +110,13 @@ PngOutput::PngOutput(std::string path)
 
 PngOutput::~PngOutput()
 {
+  if (this->Anonymous >= 0)
+  {
+    close(this->Anonymous); // the anonymous file goes with it
+  }
   if (!this->Temporary.empty())
   {
-    std::remove(this->Temporary.c_str());
+    unlink(this->Temporary.c_str());
   }
 }
 
@@ -77,23 +127,27 @@ std::string PngOutput::reserve()
   {
     return this->Path + ": not a file name";
   }
-  std::error_code error;
-  if (fs::is_directory(target, error))
+  struct stat existing = {};
+  if (stat(this->Path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode))
   {
-    return this->Path + ": is a directory";
+    // Never replaced: /dev/full, a FIFO, a socket would become a PNG (as root, even a device).
+    return this->Path + (S_ISDIR(existing.st_mode) ? ": is a directory" : ": exists and is not a regular file");
   }
-  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  std::string name = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = mkstemp(name.data());
-  if (fd < 0)
+  const std::string folder = folderOf(this->Path).string();
+  this->Anonymous = open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  if (this->Anonymous >= 0)
   {
-    return this->Path + ": cannot be written (" + std::strerror(errno) + ")";
+    return {};
   }
-  const mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask); // mkstemp makes 0600; the PNG gets a file's usual mode
-  close(fd);
-  this->Temporary = name;
+  if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL)
+  {
+    return cannotWrite(this->Path, errno);
+  }
+  // No O_TMPFILE here: the fallback's temporary is made only when the image is ready.
+  if (access(folder.c_str(), W_OK | X_OK) != 0)
+  {
+    return cannotWrite(this->Path, errno);
+  }
   return {};
 }
 
@@ -101,17 +155,70 @@ std::string PngOutput::write(vtkImageData* image)
 {
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(image);
-  writer->SetFileName(this->Temporary.c_str());
+  writer->WriteToMemoryOn();
   writer->Write();
-  if (writer->GetErrorCode() != 0)
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
   {
     return this->Path + ": writing the PNG failed";
   }
-  if (std::rename(this->Temporary.c_str(), this->Path.c_str()) != 0)
+  const unsigned char* data = bytes->GetPointer(0);
+  const size_t size = static_cast<size_t>(bytes->GetNumberOfValues());
+  if (this->Anonymous < 0)
   {
-    return this->Path + ": cannot be written (" + std::strerror(errno) + ")";
+    this->Temporary = (folderOf(this->Path) / ("." + fs::path(this->Path).filename().string() + ".XXXXXX")).string();
+    const int fd = mkstemp(this->Temporary.data());
+    if (fd < 0)
+    {
+      const int error = errno;
+      this->Temporary.clear();
+      return cannotWrite(this->Path, error);
+    }
+    const mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask); // mkstemp makes 0600; the PNG gets a file's usual mode
+    const int error = writeAll(fd, data, size);
+    close(fd);
+    if (error != 0 || std::rename(this->Temporary.c_str(), this->Path.c_str()) != 0)
+    {
+      return cannotWrite(this->Path, error != 0 ? error : errno);
+    }
+    this->Temporary.clear();
+    return {};
   }
-  this->Temporary.clear();
+  if (const int error = writeAll(this->Anonymous, data, size); error != 0)
+  {
+    return cannotWrite(this->Path, error);
+  }
+  // The anonymous file gets the target's name: straight away where there is none yet,
+  // else under a hidden name for the moment of a rename over the old one.
+  const std::string self = "/proc/self/fd/" + std::to_string(this->Anonymous);
+  const auto link = [&](const std::string& name)
+  {
+    return linkat(AT_FDCWD, self.c_str(), AT_FDCWD, name.c_str(), AT_SYMLINK_FOLLOW) == 0 ||
+      (errno == ENOENT && linkat(this->Anonymous, "", AT_FDCWD, name.c_str(), AT_EMPTY_PATH) == 0); // no /proc
+  };
+  if (!link(this->Path))
+  {
+    if (errno != EEXIST)
+    {
+      return cannotWrite(this->Path, errno);
+    }
+    const std::string hidden = hiddenName(this->Path);
+    unlink(hidden.c_str()); // left by a process of this id killed in that moment
+    if (!link(hidden))
+    {
+      return cannotWrite(this->Path, errno);
+    }
+    if (std::rename(hidden.c_str(), this->Path.c_str()) != 0)
+    {
+      const int error = errno;
+      unlink(hidden.c_str());
+      return cannotWrite(this->Path, error);
+    }
+  }
+  close(this->Anonymous);
+  this->Anonymous = -1;
   return {};
 }
 }
