@@ -193,7 +193,8 @@ int main(int argc, char** argv)
   BuiltScene built;
   try
   {
-    built = buildScene(scene, renderer, { !options.quiet, options.verbose }, loadProgress(options.quiet));
+    const ImportLog log{ !options.quiet, options.verbose, options.maxTexturePixels, options.textureRoot };
+    built = buildScene(scene, renderer, log, loadProgress(options.quiet));
   }
   catch (const SceneError& e)
   {

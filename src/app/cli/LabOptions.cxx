@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -33,6 +34,11 @@ void parseResolution(const std::string& text, int& width, int& height)
     throw UsageError(
       "--resolution: each side must be between 1 and " + std::to_string(maximumSide) + ", got '" + text + "'");
   }
+  if (w * h > maximumOutputPixels) // refused before a framebuffer is allocated
+  {
+    throw UsageError("--resolution: " + std::to_string(w) + "x" + std::to_string(h) + " is " + std::to_string(w * h) +
+      " pixels, above the budget of " + std::to_string(maximumOutputPixels) + " (8192x8192)");
+  }
   width = static_cast<int>(w);
   height = static_cast<int>(h);
 }
@@ -58,7 +64,19 @@ struct Texts
   std::string cameraFocalPoint;
   std::string cameraViewUp;
   std::string cameraViewAngle;
+  std::string maxTexturePixels;
 };
+
+std::int64_t parseMaxTexturePixels(const std::string& text)
+{
+  std::istringstream in(text);
+  long long pixels = 0;
+  if (!(in >> pixels) || !(in >> std::ws).eof() || pixels < 1)
+  {
+    throw UsageError("--max-texture-pixels: expected a positive whole number of pixels, got '" + text + "'");
+  }
+  return pixels;
+}
 
 void convert(const Texts& texts, Options& options)
 {
@@ -124,6 +142,15 @@ void convert(const Texts& texts, Options& options)
   {
     throw UsageError("--reference-threshold: expected a number of at least 0");
   }
+  if (!texts.maxTexturePixels.empty())
+  {
+    options.maxTexturePixels = parseMaxTexturePixels(texts.maxTexturePixels);
+  }
+  std::error_code error;
+  if (!options.textureRoot.empty() && !std::filesystem::is_directory(options.textureRoot, error))
+  {
+    throw UsageError("--texture-root: '" + options.textureRoot + "' is not a folder");
+  }
   if (options.verbose && options.quiet)
   {
     throw UsageError("--verbose and --quiet: give one of them");
@@ -162,6 +189,11 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
     .add_option(
       "--reference-threshold", options.referenceThreshold, "the largest error that still matches (see README)")
     ->capture_default_str();
+  app.add_option("--max-texture-pixels", texts.maxTexturePixels,
+    "refuse maps larger than this many pixels, before decoding (default " + std::to_string(options.maxTexturePixels) +
+      ", 16384x16384)");
+  app.add_option("--texture-root", options.textureRoot,
+    "read maps only from inside this folder (links and .. resolved), for untrusted models");
   app.add_flag("--verbose", options.verbose, "print what VTK and LabLight report");
   app.add_flag("--quiet", options.quiet, "print errors only");
   app.set_version_flag("--version", std::string("lablight ") + LABLIGHT_VERSION);

@@ -4,6 +4,9 @@
 
 #include "LabBackend.h"
 #include "LabScene.h"
+#include "vtkLabOBJImporter.h"
+
+#include <cstdint>
 
 #include <optional>
 #include <string>
@@ -25,9 +28,15 @@ struct Options
   CameraSpec camera;             // each part given replaces the scene's
   std::string reference;         // a baseline PNG to compare the render with
   double referenceThreshold = 0.001;
+  std::int64_t maxTexturePixels = vtkLabOBJImporter::DefaultMaxTexturePixels; // a larger map is refused
+  std::string textureRoot; // given: maps only from inside this folder
   bool verbose = false;
   bool quiet = false;
 };
+
+/// The largest image --resolution may ask for (8192x8192): the framebuffers and the
+/// image read back take about 20 bytes a pixel, 1.3 GB at this size.
+constexpr std::int64_t maximumOutputPixels = std::int64_t(8192) * 8192;
 
 /// Parses argv; returns an exit code when the program should stop now (help, version,
 /// bad usage, with the message already printed), or nothing to go on.
