@@ -1,10 +1,10 @@
 #include "LabTestSupport.h"
 
+#include "LabImageFile.h"
 #include "LabSnapshot.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkUnsignedCharArray.h>
@@ -76,14 +76,13 @@ Image grab(vtkRenderWindow* window)
 
 Image readPng(const std::string& path)
 {
-  vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(path.c_str()))
+  // The library's own decoder: a corrupt file is an exception, not libpng's longjmp.
+  const lablight::DecodedImage decoded = lablight::decodePng(path, std::int64_t(16384) * 16384);
+  if (!decoded.image)
   {
-    throw std::runtime_error(path + ": not a readable PNG");
+    throw std::runtime_error(path + ": not a readable PNG (" + decoded.problem + ")");
   }
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return fromVtk(reader->GetOutput());
+  return fromVtk(decoded.image);
 }
 
 void writePng(const Image& image, const std::string& path)
