@@ -10,3 +10,7 @@ add_test(NAME test_obj_importer COMMAND test_obj_importer)
 lablight_add_test_program(test_obj_render test_obj_render.cxx)
 target_link_libraries(test_obj_render PRIVATE LabImportSummary)
 lablight_add_backend_test(test_obj_render)
+
+lablight_add_test_program(test_map_decoding test_map_decoding.cxx)
+target_link_libraries(test_map_decoding PRIVATE LabImportSummary LabHostileImages)
+add_test(NAME test_map_decoding COMMAND test_map_decoding)

@@ -15,3 +15,8 @@ target_link_libraries(LabLightingReference PUBLIC LabTestSupport glm::glm)
 
 add_library(LabImportSummary STATIC LabImportSummary.cxx)
 target_link_libraries(LabImportSummary PUBLIC LabTestSupport)
+
+# Corrupt, truncated and lying image files for the decoders' tests (zlib comes with libpng).
+add_library(LabHostileImages STATIC LabHostileImages.cxx)
+target_include_directories(LabHostileImages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(LabHostileImages PUBLIC ${VTK_LIBRARIES} PRIVATE ZLIB::ZLIB)
