@@ -12,6 +12,12 @@ lablight_add_test_program(test_lablight_app test_lablight_app.cxx)
 add_dependencies(test_lablight_app lablight)
 add_test(NAME test_lablight_app COMMAND test_lablight_app)
 
+# Hostile images in and out: maps, baselines and the output PNG.
+lablight_add_test_program(test_lablight_images test_lablight_images.cxx)
+target_link_libraries(test_lablight_images PRIVATE LabHostileImages)
+add_dependencies(test_lablight_images lablight)
+add_test(NAME test_lablight_images COMMAND test_lablight_images)
+
 lablight_add_test_program(test_scene_builder test_scene_builder.cxx)
 target_link_libraries(test_scene_builder PRIVATE LabLightApp)
 add_test(NAME test_scene_builder COMMAND test_scene_builder)
