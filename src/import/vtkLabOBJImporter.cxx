@@ -63,9 +63,10 @@ const MapSlot mapSlots[] = {
 class ActorMaker
 {
 public:
-  ActorMaker(Diagnostics& diagnostics, const char* texturePath)
+  ActorMaker(Diagnostics& diagnostics, const char* texturePath, MapRules rules)
     : Report(diagnostics)
     , TexturePath(texturePath ? texturePath : "")
+    , Maps(std::move(rules))
   {
   }
 
@@ -129,8 +130,8 @@ private:
 };
 
 /// The work of ImportBegin: the actors and parts of `model`, or an error in `report`.
-void importModel(const fs::path& model, const char* fileNameMTL, const char* texturePath, Diagnostics& report,
-  std::vector<vtkSmartPointer<vtkActor>>& actors, std::vector<Part>& parts)
+void importModel(const fs::path& model, const char* fileNameMTL, const char* texturePath, MapRules mapRules,
+  Diagnostics& report, std::vector<vtkSmartPointer<vtkActor>>& actors, std::vector<Part>& parts)
 {
   if (model.empty())
   {
@@ -180,7 +181,7 @@ void importModel(const fs::path& model, const char* fileNameMTL, const char* tex
     }
   }
 
-  ActorMaker maker(report, texturePath);
+  ActorMaker maker(report, texturePath, std::move(mapRules));
   const std::vector<vtkSmartPointer<vtkPolyData>> meshes = buildMeshes(data);
   for (size_t m = 0; m < meshes.size(); ++m)
   {
@@ -221,6 +222,7 @@ vtkLabOBJImporter::~vtkLabOBJImporter()
   this->SetFileName(nullptr);
   this->SetFileNameMTL(nullptr);
   this->SetTexturePath(nullptr);
+  this->SetTextureRoot(nullptr);
 }
 
 int vtkLabOBJImporter::ImportBegin()
@@ -236,7 +238,8 @@ int vtkLabOBJImporter::ImportBegin()
   // Nothing thrown leaves Update: an import too large for memory is an error like any other.
   try
   {
-    importModel(model, this->FileNameMTL, this->TexturePath, report, this->Actors, this->Parts);
+    importModel(model, this->FileNameMTL, this->TexturePath,
+      { this->MaxTexturePixels, this->TextureRoot ? this->TextureRoot : "" }, report, this->Actors, this->Parts);
   }
   catch (const std::bad_alloc&)
   {
@@ -279,6 +282,8 @@ void vtkLabOBJImporter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "FileNameMTL: " << (this->FileNameMTL ? this->FileNameMTL : "(none)") << "\n";
   os << indent << "TexturePath: " << (this->TexturePath ? this->TexturePath : "(none)") << "\n";
+  os << indent << "MaxTexturePixels: " << this->MaxTexturePixels << "\n";
+  os << indent << "TextureRoot: " << (this->TextureRoot ? this->TextureRoot : "(none)") << "\n";
   os << indent << "ErrorMessage: " << (this->ErrorMessage.empty() ? "(none)" : this->ErrorMessage) << "\n";
   os << indent << "Warnings: " << this->Warnings.size() << "\n";
   os << indent << "Details: " << this->Details.size() << "\n";
