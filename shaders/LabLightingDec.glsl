@@ -3,6 +3,8 @@
 // The mapper defines LAB_MAX_DIR_LIGHTS, LAB_MAX_POINT_LIGHTS, the counts in use
 // LAB_DIR_LIGHTS and LAB_POINT_LIGHTS, and LAB_PHONG (0 or 1) before this.
 
+// DirLight and PointLight are lablight::LightParameters (src/shading/LabLightParameters.h) in
+// eye space, as the light rig sends them.
 struct DirLight
 {
   vec3 direction; // eye space, the way the light travels

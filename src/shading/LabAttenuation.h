@@ -2,17 +2,12 @@
 #ifndef LabAttenuation_h
 #define LabAttenuation_h
 
+#include "LabLightParameters.h" // Attenuation
+
 #include <array>
 
 namespace lablight
 {
-struct Attenuation
-{
-  double constant = 1.0;  // Kc
-  double linear = 0.0;    // Kl
-  double quadratic = 0.0; // Kq
-};
-
 /// One row of the preset table: the distance a light should reach, and its coefficients.
 struct AttenuationPreset
 {

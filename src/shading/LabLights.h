@@ -1,35 +1,35 @@
-// Small constructors of the lab's lights, for the app and scene files.
+// The lab's lights as vtkLabLights, from their parameters (LabLightParameters.h).
 #ifndef LabLights_h
 #define LabLights_h
 
 #include "LabAttenuation.h"
+#include "LabLightParameters.h"
 #include "vtkLabLight.h"
 
 #include <vtkSmartPointer.h>
 
-#include <array>
-
 namespace lablight
 {
-using Vec3 = std::array<double, 3>;
-
 /// The most lights of each kind the lab shader draws (shaders/LabLightingDec.glsl gets
 /// them as #defines); more are dropped with one warning.
 constexpr int maxDirectionalLights = 4;
 constexpr int maxPointLights = 32;
 
+/// The light the parameters describe: world space, or camera space when it follows the
+/// camera (VTK's camera light); a point light's range picks its Ogre3D row.
+vtkSmartPointer<vtkLabLight> makeLight(const LightParameters& parameters);
+
 /// A scene light infinitely far away, travelling along `direction` (world space).
 vtkSmartPointer<vtkLabLight> makeDirectionalLight(const Vec3& direction, const Vec3& colour = { 1, 1, 1 },
-  double ambient = vtkLabLight::DefaultAmbientStrength, double specular = vtkLabLight::DefaultSpecularStrength);
+  double ambient = defaultAmbientStrength, double specular = defaultSpecularStrength);
 
 /// A scene point light at `position` (world space), fading with distance.
 vtkSmartPointer<vtkLabLight> makePointLight(const Vec3& position, const Attenuation& attenuation,
-  const Vec3& colour = { 1, 1, 1 }, double ambient = vtkLabLight::DefaultAmbientStrength,
-  double specular = vtkLabLight::DefaultSpecularStrength);
+  const Vec3& colour = { 1, 1, 1 }, double ambient = defaultAmbientStrength, double specular = defaultSpecularStrength);
 
 /// A directional light that follows the camera, shining along the view direction.
-vtkSmartPointer<vtkLabLight> makeHeadlight(const Vec3& colour = { 1, 1, 1 },
-  double ambient = vtkLabLight::DefaultAmbientStrength, double specular = vtkLabLight::DefaultSpecularStrength);
+vtkSmartPointer<vtkLabLight> makeHeadlight(
+  const Vec3& colour = { 1, 1, 1 }, double ambient = defaultAmbientStrength, double specular = defaultSpecularStrength);
 }
 
 #endif

@@ -1,8 +1,16 @@
 #include "vtkLabLight.h"
 
+#include "LabLightParameters.h"
+
 #include <vtkObjectFactory.h>
 
 vtkStandardNewMacro(vtkLabLight);
+
+vtkLabLight::vtkLabLight()
+  : AmbientStrength(lablight::defaultAmbientStrength)
+  , SpecularStrength(lablight::defaultSpecularStrength)
+{
+}
 
 void vtkLabLight::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -14,13 +22,13 @@ void vtkLabLight::PrintSelf(ostream& os, vtkIndent indent)
 double vtkLabLight::AmbientStrengthOf(vtkLight* light)
 {
   auto* lab = vtkLabLight::SafeDownCast(light);
-  return lab ? lab->GetAmbientStrength() : DefaultAmbientStrength;
+  return lab ? lab->GetAmbientStrength() : lablight::defaultAmbientStrength;
 }
 
 double vtkLabLight::SpecularStrengthOf(vtkLight* light)
 {
   auto* lab = vtkLabLight::SafeDownCast(light);
-  return lab ? lab->GetSpecularStrength() : DefaultSpecularStrength;
+  return lab ? lab->GetSpecularStrength() : lablight::defaultSpecularStrength;
 }
 
 vtkLight* vtkLabLight::ShallowClone()

@@ -2,8 +2,8 @@
 //
 // How the lab's light maps onto vtkLight (any vtkLight works; this class adds two numbers):
 //   colour C           = Intensity x DiffuseColor (vtkLight::SetColor sets it)
-//   ambient strength a = AmbientStrength here; 0.2 for a plain vtkLight
-//   specular strength s = SpecularStrength here; 0.5 for a plain vtkLight
+//   ambient strength a = AmbientStrength here  } by default, and for a plain vtkLight,
+//   specular strength s = SpecularStrength here } the lab's (LabLightParameters.h)
 //   directional        = not Positional; travels from Position towards FocalPoint
 //   point light        = Positional with ConeAngle >= 90, attenuated by AttenuationValues
 //                        (Kc, Kl, Kq) over the eye-space distance
@@ -22,9 +22,6 @@ public:
   vtkTypeMacro(vtkLabLight, vtkLight);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  static constexpr double DefaultAmbientStrength = 0.2;
-  static constexpr double DefaultSpecularStrength = 0.5;
-
   vtkSetClampMacro(AmbientStrength, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(AmbientStrength, double);
   vtkSetClampMacro(SpecularStrength, double, 0.0, VTK_DOUBLE_MAX);
@@ -37,11 +34,11 @@ public:
   vtkLight* ShallowClone() override;
 
 protected:
-  vtkLabLight() = default;
+  vtkLabLight();
   ~vtkLabLight() override = default;
 
-  double AmbientStrength = DefaultAmbientStrength;
-  double SpecularStrength = DefaultSpecularStrength;
+  double AmbientStrength;
+  double SpecularStrength;
 
 private:
   vtkLabLight(const vtkLabLight&) = delete;

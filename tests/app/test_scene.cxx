@@ -7,7 +7,7 @@
 #include <fstream>
 
 namespace fs = std::filesystem;
-using lablight::LightSpec;
+using lablight::LightParameters;
 using lablight::SceneError;
 
 namespace
@@ -75,16 +75,16 @@ TEST_F(SceneFile, ReadsTheDocumentedExample)
   EXPECT_EQ(*scene.background, (lablight::Vec3{ 0.05, 0.05, 0.08 }));
   EXPECT_EQ(*scene.shading, "blinn-phong");
   ASSERT_EQ(scene.lights->size(), 3u);
-  const LightSpec& sun = (*scene.lights)[0];
-  EXPECT_EQ(sun.type, LightSpec::Type::Directional);
+  const LightParameters& sun = (*scene.lights)[0];
+  EXPECT_EQ(sun.type, LightParameters::Type::Directional);
   EXPECT_EQ(sun.direction, (lablight::Vec3{ -0.2, -1.0, -0.3 }));
-  const LightSpec& lamp = (*scene.lights)[1];
-  EXPECT_EQ(lamp.type, LightSpec::Type::Point);
+  const LightParameters& lamp = (*scene.lights)[1];
+  EXPECT_EQ(lamp.type, LightParameters::Type::Point);
   EXPECT_EQ(*lamp.range, 50);
-  EXPECT_EQ(lamp.color, (lablight::Vec3{ 1, 0.9, 0.8 }));
+  EXPECT_EQ(lamp.colour, (lablight::Vec3{ 1, 0.9, 0.8 }));
   EXPECT_EQ(lamp.ambient, 0.2) << "the contract's default ambient strength";
   EXPECT_EQ(lamp.specular, 0.5) << "the contract's default specular strength";
-  EXPECT_EQ((*scene.lights)[2].attenuation, (lablight::Vec3{ 1.0, 0.09, 0.032 }));
+  EXPECT_EQ((*scene.lights)[2].attenuation, (lablight::Attenuation{ 1.0, 0.09, 0.032 }));
   EXPECT_FALSE((*scene.lights)[2].range);
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_EQ(scene.objects[0].model, (this->folder / "models" / "crate.obj").string());
@@ -190,20 +190,20 @@ TEST_F(SceneFile, MissingFile)
 
 TEST(LightOption, ReadsBothKinds)
 {
-  const LightSpec sun = lablight::parseLightOption("dir:-0.2,-1,-0.3:color=1,0.5,0.25:ambient=0.1:specular=0.9");
-  EXPECT_EQ(sun.type, LightSpec::Type::Directional);
+  const LightParameters sun = lablight::parseLightOption("dir:-0.2,-1,-0.3:color=1,0.5,0.25:ambient=0.1:specular=0.9");
+  EXPECT_EQ(sun.type, LightParameters::Type::Directional);
   EXPECT_EQ(sun.direction, (lablight::Vec3{ -0.2, -1, -0.3 }));
-  EXPECT_EQ(sun.color, (lablight::Vec3{ 1, 0.5, 0.25 }));
+  EXPECT_EQ(sun.colour, (lablight::Vec3{ 1, 0.5, 0.25 }));
   EXPECT_EQ(sun.ambient, 0.1);
   EXPECT_EQ(sun.specular, 0.9);
-  const LightSpec lamp = lablight::parseLightOption("point:2,1.5,0:range=32");
-  EXPECT_EQ(lamp.type, LightSpec::Type::Point);
+  const LightParameters lamp = lablight::parseLightOption("point:2,1.5,0:range=32");
+  EXPECT_EQ(lamp.type, LightParameters::Type::Point);
   EXPECT_EQ(lamp.position, (lablight::Vec3{ 2, 1.5, 0 }));
   EXPECT_EQ(*lamp.range, 32);
   EXPECT_EQ(lamp.ambient, 0.2);
-  const LightSpec custom = lablight::parseLightOption("point:0,0,0:att=1,0.09,0.032");
+  const LightParameters custom = lablight::parseLightOption("point:0,0,0:att=1,0.09,0.032");
   EXPECT_FALSE(custom.range);
-  EXPECT_EQ(custom.attenuation, (lablight::Vec3{ 1, 0.09, 0.032 }));
+  EXPECT_EQ(custom.attenuation, (lablight::Attenuation{ 1, 0.09, 0.032 }));
 }
 
 TEST(LightOption, EveryMistakeGetsItsLine)

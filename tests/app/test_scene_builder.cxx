@@ -59,12 +59,12 @@ lablight::Scene scattered(unsigned seed, double minDistance)
   spec.minDistance = minDistance;
   scene.scatters.push_back(spec);
   scene.lights.emplace();
-  lablight::LightSpec lamp;
-  lamp.type = lablight::LightSpec::Type::Point;
+  lablight::LightParameters lamp;
+  lamp.type = lablight::LightParameters::Type::Point;
   lamp.position = { 1, 2, 3 };
   lamp.range = 50;
   scene.lights->push_back(lamp);
-  scene.lights->push_back(lablight::LightSpec{});
+  scene.lights->push_back(lablight::LightParameters{});
   return scene;
 }
 }

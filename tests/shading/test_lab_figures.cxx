@@ -53,7 +53,7 @@ vtkSmartPointer<vtkActor> labActor(vtkAlgorithm* source, lablight::ShadingModel 
 
 // Spheres scattered about, under one point light (homework 4: the falloff shows); a shiny
 // light (specular strength 1) makes the specular maps' effect plain.
-vtkSmartPointer<vtkRenderer> spheresUnderAPointLight(Maps maps, double specular = 0.5)
+vtkSmartPointer<vtkRenderer> spheresUnderAPointLight(Maps maps, double specular = lablight::defaultSpecularStrength)
 {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkNew<vtkTexturedSphereSource> sphere;
@@ -78,8 +78,8 @@ vtkSmartPointer<vtkRenderer> spheresUnderAPointLight(Maps maps, double specular 
       renderer->AddActor(actor);
     }
   }
-  renderer->AddLight(lablight::makePointLight(
-    { 0.0, 3.0, 0.5 }, lablight::attenuationForRange(50).preset.attenuation, { 1, 1, 1 }, 0.2, specular));
+  renderer->AddLight(lablight::makePointLight({ 0.0, 3.0, 0.5 }, lablight::attenuationForRange(50).preset.attenuation,
+    { 1, 1, 1 }, lablight::defaultAmbientStrength, specular));
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(0, 8, 12);
   camera->SetFocalPoint(0, 0, 0);
@@ -101,8 +101,8 @@ vtkSmartPointer<vtkRenderer> floorUnderALowLight(lablight::ShadingModel model, d
   actor->GetProperty()->SetDiffuseColor(0.15, 0.15, 0.2);
   actor->GetProperty()->SetSpecularPower(1);
   renderer->AddActor(actor);
-  renderer->AddLight(lablight::makePointLight(
-    { 0.0, 0.3, -1.5 }, lablight::attenuationForRange(20).preset.attenuation, { 1, 1, 1 }, 0.2, 1.0));
+  renderer->AddLight(lablight::makePointLight({ 0.0, 0.3, -1.5 }, lablight::attenuationForRange(20).preset.attenuation,
+    { 1, 1, 1 }, lablight::defaultAmbientStrength, 1.0));
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetPosition(0, 3, 5);
   camera->SetFocalPoint(0, 0, -1);

@@ -41,23 +41,6 @@ enum class Geometry
   Sphere, // centre 0, radius 1
 };
 
-struct WorldDirectional
-{
-  glm::dvec3 direction;
-  glm::dvec3 colour{ 1.0 };
-  double ambient = 0.2;
-  double specular = 0.5;
-};
-
-struct WorldPoint
-{
-  glm::dvec3 position;
-  lablight::Attenuation attenuation;
-  glm::dvec3 colour{ 1.0 };
-  double ambient = 0.2;
-  double specular = 0.5;
-};
-
 struct Scene
 {
   Geometry geometry = Geometry::Quad;
@@ -65,8 +48,8 @@ struct Scene
   glm::dvec3 kd{ 1.0 };
   glm::dvec3 ks{ 1.0 };
   double ns = 32.0;
-  std::vector<WorldDirectional> directional;
-  std::vector<WorldPoint> point;
+  std::vector<lablight::LightParameters> directional; // world space
+  std::vector<lablight::LightParameters> point;
   bool headlight = false;
   int switchedOff = 0; // extra point lights, switched off
   lablight::ShadingModel model = lablight::ShadingModel::BlinnPhong;
@@ -75,7 +58,12 @@ struct Scene
   glm::dvec3 eye{ 0.0, 0.0, 5.0 };
 };
 
-lablight::Vec3 vec(const glm::dvec3& v)
+glm::dvec3 glmOf(const lablight::Vec3& v)
+{
+  return { v[0], v[1], v[2] };
+}
+
+lablight::Vec3 vec(const glm::dvec4& v)
 {
   return { v.x, v.y, v.z };
 }
@@ -142,15 +130,14 @@ labtest::Image render(const Scene& scene)
   {
     renderer->AddLight(lablight::makeHeadlight());
   }
-  for (const WorldDirectional& light : scene.directional)
+  for (const lablight::LightParameters& light : scene.directional)
+  {
+    renderer->AddLight(lablight::makeDirectionalLight(light.direction, light.colour, light.ambient, light.specular));
+  }
+  for (const lablight::LightParameters& light : scene.point)
   {
     renderer->AddLight(
-      lablight::makeDirectionalLight(vec(light.direction), vec(light.colour), light.ambient, light.specular));
-  }
-  for (const WorldPoint& light : scene.point)
-  {
-    renderer->AddLight(lablight::makePointLight(
-      vec(light.position), light.attenuation, vec(light.colour), light.ambient, light.specular));
+      lablight::makePointLight(light.position, light.attenuation, light.colour, light.ambient, light.specular));
   }
   for (int i = 0; i < scene.switchedOff; ++i)
   {
@@ -174,22 +161,21 @@ labref::Lights eyeLights(const Scene& scene, const glm::dmat4& view)
   labref::Lights lights;
   if (scene.headlight)
   {
-    lights.directional.push_back({ glm::dvec3(0, 0, -1) });
+    lights.directional.push_back(lablight::directionalLight({ 0, 0, -1 }));
   }
-  for (const WorldDirectional& light : scene.directional)
+  for (lablight::LightParameters light : scene.directional)
   {
-    lights.directional.push_back(
-      { glm::dvec3(view * glm::dvec4(light.direction, 0.0)), light.colour, light.ambient, light.specular });
+    light.direction = vec(view * glm::dvec4(glmOf(light.direction), 0.0));
+    lights.directional.push_back(light);
   }
-  for (const WorldPoint& light : scene.point)
+  for (lablight::LightParameters light : scene.point)
   {
     if (int(lights.point.size()) == lablight::maxPointLights)
     {
       break; // the shader's limit: the first ones are used
     }
-    const lablight::Attenuation& a = light.attenuation;
-    lights.point.push_back({ glm::dvec3(view * glm::dvec4(light.position, 1.0)),
-      glm::dvec3(a.constant, a.linear, a.quadratic), light.colour, light.ambient, light.specular });
+    light.position = vec(view * glm::dvec4(glmOf(light.position), 1.0));
+    lights.point.push_back(light);
   }
   return lights;
 }
@@ -303,7 +289,6 @@ lablight::Attenuation row(double range)
   return lablight::attenuationForRange(range).preset.attenuation;
 }
 
-const lablight::Attenuation labExample{ 1.0, 0.0045, 0.0075 };
 }
 
 // (a) one directional light
@@ -311,7 +296,7 @@ TEST(LabLighting, DirectionalLightOnAQuad)
 {
   Scene scene;
   scene.kd = { 1.0, 0.5, 0.2 };
-  scene.directional.push_back({ { -0.3, -0.4, -1.0 } });
+  scene.directional.push_back(lablight::directionalLight({ -0.3, -0.4, -1.0 }));
   expectMatchesReference(scene);
 }
 
@@ -320,7 +305,7 @@ TEST(LabLighting, DirectionalLightOnAQuadWithoutNormals)
   Scene scene;
   scene.normals = false;
   scene.kd = { 0.3, 0.9, 0.4 };
-  scene.directional.push_back({ { 0.5, 0.2, -1.0 }, { 1.0, 0.9, 0.8 }, 0.1, 0.8 });
+  scene.directional.push_back(lablight::directionalLight({ 0.5, 0.2, -1.0 }, { 1.0, 0.9, 0.8 }, 0.1, 0.8));
   expectMatchesReference(scene);
 }
 
@@ -330,7 +315,7 @@ TEST(LabLighting, DirectionalLightOnASphere)
   scene.geometry = Geometry::Sphere;
   scene.kd = { 0.9, 0.45, 0.1 };
   scene.ns = 16;
-  scene.directional.push_back({ { -1.0, -1.0, -1.0 } });
+  scene.directional.push_back(lablight::directionalLight({ -1.0, -1.0, -1.0 }));
   expectMatchesReference(scene);
 }
 
@@ -340,7 +325,7 @@ TEST(LabLighting, HeadlightFollowsACameraOffTheAxis)
   scene.geometry = Geometry::Sphere;
   scene.eye = { 3.0, 2.0, 3.5 };
   scene.headlight = true;
-  scene.point.push_back({ { 2.0, 0.0, 1.0 }, row(13), { 0.4, 0.6, 1.0 } });
+  scene.point.push_back(lablight::pointLight({ 2.0, 0.0, 1.0 }, row(13), { 0.4, 0.6, 1.0 }));
   expectMatchesReference(scene);
 }
 
@@ -358,7 +343,7 @@ TEST_P(PointLightFalloff, OnAQuadAndASphere)
     scene.geometry = geometry;
     scene.kd = { 1.0, 0.6, 0.3 };
     const double height = geometry == Geometry::Quad ? distance : 1.0 + distance;
-    scene.point.push_back({ { 0.3, 0.2, height }, row(range) });
+    scene.point.push_back(lablight::pointLight({ 0.3, 0.2, height }, row(range)));
     expectMatchesReference(scene);
   }
 }
@@ -369,7 +354,7 @@ INSTANTIATE_TEST_SUITE_P(OgreRows, PointLightFalloff,
 TEST(LabLighting, PointLightWithTheLabsOwnCoefficients)
 {
   Scene scene;
-  scene.point.push_back({ { -0.5, 0.5, 1.0 }, labExample });
+  scene.point.push_back(lablight::pointLight({ -0.5, 0.5, 1.0 }, lablight::labExampleAttenuation));
   expectMatchesReference(scene);
 }
 
@@ -382,9 +367,9 @@ TEST(LabLighting, DirectionalAndTwoPointLights)
     scene.geometry = geometry;
     scene.kd = { 0.8, 0.8, 0.8 };
     scene.ns = 64;
-    scene.directional.push_back({ { 0.0, -1.0, -0.5 }, { 0.3, 0.3, 0.35 }, 0.1, 0.3 });
-    scene.point.push_back({ { -1.0, 0.0, 1.5 }, row(13), { 1.0, 0.3, 0.2 } });
-    scene.point.push_back({ { 1.0, 0.5, 1.5 }, row(20), { 0.2, 0.5, 1.0 }, 0.05, 1.0 });
+    scene.directional.push_back(lablight::directionalLight({ 0.0, -1.0, -0.5 }, { 0.3, 0.3, 0.35 }, 0.1, 0.3));
+    scene.point.push_back(lablight::pointLight({ -1.0, 0.0, 1.5 }, row(13), { 1.0, 0.3, 0.2 }));
+    scene.point.push_back(lablight::pointLight({ 1.0, 0.5, 1.5 }, row(20), { 0.2, 0.5, 1.0 }, 0.05, 1.0));
     scene.switchedOff = 1;
     expectMatchesReference(scene);
   }
@@ -393,12 +378,12 @@ TEST(LabLighting, DirectionalAndTwoPointLights)
 TEST(LabLighting, SixteenPointLightsAndADirectionalOne)
 {
   Scene scene;
-  scene.directional.push_back({ { 0.2, 0.1, -1.0 }, { 0.2, 0.2, 0.2 } });
+  scene.directional.push_back(lablight::directionalLight({ 0.2, 0.1, -1.0 }, { 0.2, 0.2, 0.2 }));
   for (int i = 0; i < 16; ++i)
   {
     const double angle = i * 2 * M_PI / 16;
-    scene.point.push_back({ { 1.2 * std::cos(angle), 1.2 * std::sin(angle), 0.8 }, row(7),
-      { 0.1 + 0.05 * (i % 4), 0.1, 0.3 - 0.015 * i }, 0.05, 0.2 });
+    scene.point.push_back(lablight::pointLight({ 1.2 * std::cos(angle), 1.2 * std::sin(angle), 0.8 }, row(7),
+      { 0.1 + 0.05 * (i % 4), 0.1, 0.3 - 0.015 * i }, 0.05, 0.2));
   }
   expectMatchesReference(scene);
 }
@@ -409,7 +394,8 @@ TEST(LabLighting, MoreLightsThanSupportedUsesTheFirstOnes)
   for (int i = 0; i < lablight::maxPointLights + 8; ++i)
   {
     const double angle = i * 2 * M_PI / 40;
-    scene.point.push_back({ { std::cos(angle), std::sin(angle), 1.0 }, row(20), { 0.06, 0.05, 0.04 } });
+    scene.point.push_back(
+      lablight::pointLight({ std::cos(angle), std::sin(angle), 1.0 }, row(20), { 0.06, 0.05, 0.04 }));
   }
   expectMatchesReference(scene);
 }
@@ -423,8 +409,8 @@ TEST(LabLighting, DiffuseAndSpecularCheckerMaps)
   {
     Scene scene;
     scene.ns = 8;
-    scene.point.push_back({ { 0.2, -0.2, 1.2 }, row(20) });
-    scene.directional.push_back({ { 0.0, 0.3, -1.0 }, { 0.5, 0.5, 0.5 } });
+    scene.point.push_back(lablight::pointLight({ 0.2, -0.2, 1.2 }, row(20)));
+    scene.directional.push_back(lablight::directionalLight({ 0.0, 0.3, -1.0 }, { 0.5, 0.5, 0.5 }));
     if (maps & 1)
     {
       scene.diffuseMap = diffuse;
@@ -442,7 +428,7 @@ TEST(LabLighting, MapsOnGeometryWithoutTextureCoordinatesAreIgnored)
   Scene scene;
   scene.geometry = Geometry::Sphere;
   scene.diffuseMap = labtest::Checker{ 8, { 255, 0, 0 }, { 0, 0, 255 } };
-  scene.directional.push_back({ { -0.2, -0.2, -1.0 } });
+  scene.directional.push_back(lablight::directionalLight({ -0.2, -0.2, -1.0 }));
   expectMatchesReference(scene); // the reference skips maps where there are no coordinates
 }
 
@@ -452,7 +438,7 @@ TEST(LabLighting, PhongAndBlinnPhongDifferAtLowShininess)
   Scene scene;
   scene.ns = 2;
   scene.kd = { 0.3, 0.3, 0.3 };
-  scene.point.push_back({ { -1.6, 0.0, 0.4 }, row(50) });
+  scene.point.push_back(lablight::pointLight({ -1.6, 0.0, 0.4 }, row(50)));
   for (auto model : { lablight::ShadingModel::Phong, lablight::ShadingModel::BlinnPhong })
   {
     scene.model = model;

@@ -7,6 +7,11 @@ namespace labref
 {
 namespace
 {
+glm::dvec3 glmOf(const lablight::Vec3& v)
+{
+  return { v[0], v[1], v[2] };
+}
+
 // One light's term before attenuation: (a + max(N.L, 0)) * base + s * k * spec, times C.
 glm::dvec3 term(const glm::dvec3& l, const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& colour, double ambient,
   double specular, const Material& material, Model model)
@@ -32,17 +37,19 @@ glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& n, const Material& mater
 {
   const glm::dvec3 v = glm::normalize(-p);
   glm::dvec3 colour(0.0);
-  for (const DirectionalLight& light : lights.directional)
+  for (const lablight::LightParameters& light : lights.directional)
   {
-    const glm::dvec3 l = glm::normalize(-light.direction);
-    colour += term(l, n, v, light.colour, light.ambient, light.specular, material, model);
+    const glm::dvec3 l = glm::normalize(-glmOf(light.direction));
+    colour += term(l, n, v, glmOf(light.colour), light.ambient, light.specular, material, model);
   }
-  for (const PointLight& light : lights.point)
+  for (const lablight::LightParameters& light : lights.point)
   {
-    const double d = glm::length(light.position - p);
-    const glm::dvec3 l = (light.position - p) / d;
-    const double att = 1.0 / (light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d);
-    colour += att * term(l, n, v, light.colour, light.ambient, light.specular, material, model);
+    const glm::dvec3 q = glmOf(light.position);
+    const double d = glm::length(q - p);
+    const glm::dvec3 l = (q - p) / d;
+    const lablight::Attenuation& k = light.attenuation;
+    const double att = 1.0 / (k.constant + k.linear * d + k.quadratic * d * d);
+    colour += att * term(l, n, v, glmOf(light.colour), light.ambient, light.specular, material, model);
   }
   return glm::min(colour, glm::dvec3(1.0));
 }

@@ -1,7 +1,10 @@
 // The lab's lighting contract (shared/lab8-lighting.md) on the CPU, in eye space.
+// It shares only the lights' parameter type with the library; the formula is its own.
 // Twin: shaders/LabLightingDec.glsl and LabLightingImpl.glsl compute it on the GPU.
 #ifndef LabLightingReference_h
 #define LabLightingReference_h
+
+#include "LabLightParameters.h"
 
 #include <glm/glm.hpp>
 
@@ -22,27 +25,11 @@ struct Material
   double ns = 32.0;
 };
 
-struct DirectionalLight
-{
-  glm::dvec3 direction; // eye space, the way the light travels
-  glm::dvec3 colour{ 1.0 };
-  double ambient = 0.2;
-  double specular = 0.5;
-};
-
-struct PointLight
-{
-  glm::dvec3 position;                     // eye space
-  glm::dvec3 attenuation{ 1.0, 0.0, 0.0 }; // Kc, Kl, Kq
-  glm::dvec3 colour{ 1.0 };
-  double ambient = 0.2;
-  double specular = 0.5;
-};
-
+/// The lights in eye space: the lab's parameters (a point light's own attenuation, no range).
 struct Lights
 {
-  std::vector<DirectionalLight> directional;
-  std::vector<PointLight> point;
+  std::vector<lablight::LightParameters> directional;
+  std::vector<lablight::LightParameters> point;
 };
 
 /// The colour of a fragment at eye-space point p with unit normal n, each channel in [0, 1].

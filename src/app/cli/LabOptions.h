@@ -21,9 +21,9 @@ struct Options
   std::optional<std::string> shading; // blinn-phong or phong, over the scene's
   bool noMaps = false;
   std::optional<Vec3> background;
-  std::vector<LightSpec> lights; // given: they replace the scene's
-  CameraSpec camera;             // each part given replaces the scene's
-  std::string reference;         // a baseline PNG to compare the render with
+  std::vector<LightParameters> lights; // given: they replace the scene's
+  CameraSpec camera;                   // each part given replaces the scene's
+  std::string reference;               // a baseline PNG to compare the render with
   double referenceThreshold = 0.001;
   bool verbose = false;
   bool quiet = false;

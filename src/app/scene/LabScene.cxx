@@ -56,9 +56,9 @@ bool isZero(const Vec3& v)
 }
 
 // Errors of lights and attenuation shared by the scene file and --light.
-std::string checkAttenuation(const Vec3& kckq)
+std::string checkAttenuation(const Attenuation& k)
 {
-  return kckq[0] > 0 ? std::string() : "Kc must be above 0 (the light would divide by zero)";
+  return k.constant > 0 ? std::string() : "Kc must be above 0 (the light would divide by zero)";
 }
 
 // One JSON value with its key path, for checks whose errors name file and path.
@@ -222,15 +222,15 @@ private:
   const std::string& File;
 };
 
-LightSpec readLight(const Checked& node)
+LightParameters readLight(const Checked& node)
 {
-  LightSpec light;
+  LightParameters light;
   node.onlyKeys(
     { "type", "direction", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera" });
   if (node.at("type").oneOf({ "directional", "point" }) == "point")
   {
     node.onlyKeys({ "type", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera" });
-    light.type = LightSpec::Type::Point;
+    light.type = LightParameters::Type::Point;
     light.position = node.at("position").vec3(anyCoordinate);
     if (node.has("range") && node.has("attenuation"))
     {
@@ -242,7 +242,8 @@ LightSpec readLight(const Checked& node)
     }
     if (node.has("attenuation"))
     {
-      light.attenuation = node.at("attenuation").vec3(coefficient);
+      const Vec3 k = node.at("attenuation").vec3(coefficient);
+      light.attenuation = { k[0], k[1], k[2] };
       if (std::string why = checkAttenuation(light.attenuation); !why.empty())
       {
         node.at("attenuation").fail(why);
@@ -256,7 +257,7 @@ LightSpec readLight(const Checked& node)
   }
   if (node.has("color"))
   {
-    light.color = node.at("color").vec3(colorComponent);
+    light.colour = node.at("color").vec3(colorComponent);
   }
   if (node.has("ambient"))
   {
@@ -548,7 +549,7 @@ std::optional<std::vector<double>> parseNumbers(const std::string& text, size_t 
   return numbers;
 }
 
-LightSpec parseLightOption(const std::string& text)
+LightParameters parseLightOption(const std::string& text)
 {
   const auto fail = [&text](const std::string& what) { throw SceneError("--light '" + text + "': " + what); };
   std::vector<std::string> parts;
@@ -561,10 +562,10 @@ LightSpec parseLightOption(const std::string& text)
   {
     fail("expected dir:DX,DY,DZ or point:X,Y,Z, then :key=value options");
   }
-  LightSpec light;
+  LightParameters light;
   if (parts[0] == "point")
   {
-    light.type = LightSpec::Type::Point;
+    light.type = LightParameters::Type::Point;
   }
   else if (parts[0] != "dir")
   {
@@ -592,7 +593,7 @@ LightSpec parseLightOption(const std::string& text)
     }
     return (*number)[0];
   };
-  if (light.type == LightSpec::Type::Point)
+  if (light.type == LightParameters::Type::Point)
   {
     light.position = vec3(parts[1], "position");
   }
@@ -616,8 +617,8 @@ LightSpec parseLightOption(const std::string& text)
     }
     if (key == "color")
     {
-      light.color = vec3(value, "color");
-      for (double c : light.color)
+      light.colour = vec3(value, "color");
+      for (double c : light.colour)
       {
         if (!inside(c, colorComponent))
         {
@@ -633,7 +634,7 @@ LightSpec parseLightOption(const std::string& text)
     {
       light.specular = scalar(value, "specular", strength);
     }
-    else if (light.type == LightSpec::Type::Point && (key == "range" || key == "att"))
+    else if (light.type == LightParameters::Type::Point && (key == "range" || key == "att"))
     {
       if (attenuationGiven)
       {
@@ -646,14 +647,15 @@ LightSpec parseLightOption(const std::string& text)
       }
       else
       {
-        light.attenuation = vec3(value, "att");
-        for (double k : light.attenuation)
+        const Vec3 k = vec3(value, "att");
+        for (double c : k)
         {
-          if (!inside(k, coefficient))
+          if (!inside(c, coefficient))
           {
-            fail("att: " + outOfRange(k, coefficient));
+            fail("att: " + outOfRange(c, coefficient));
           }
         }
+        light.attenuation = { k[0], k[1], k[2] };
         if (std::string why = checkAttenuation(light.attenuation); !why.empty())
         {
           fail("att: " + why);
@@ -662,7 +664,7 @@ LightSpec parseLightOption(const std::string& text)
     }
     else
     {
-      fail("unknown key '" + key + "' for a " + (light.type == LightSpec::Type::Point ? "point" : "directional") +
+      fail("unknown key '" + key + "' for a " + (light.type == LightParameters::Type::Point ? "point" : "directional") +
         " light");
     }
   }

@@ -3,7 +3,8 @@
 #ifndef LabScene_h
 #define LabScene_h
 
-#include <array>
+#include "LabLightParameters.h"
+
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -11,31 +12,11 @@
 
 namespace lablight
 {
-using Vec3 = std::array<double, 3>;
-
 /// A bad scene file or option, with its one-line message ("lab8.json: lights[1].rnage:
 /// unknown key").
 struct SceneError : std::runtime_error
 {
   using std::runtime_error::runtime_error;
-};
-
-struct LightSpec
-{
-  enum class Type
-  {
-    Directional,
-    Point
-  };
-  Type type = Type::Directional;
-  Vec3 direction{ 0, -1, 0 }; // directional: the way the light travels
-  Vec3 position{ 0, 0, 0 };   // point
-  Vec3 color{ 1, 1, 1 };
-  double ambient = 0.2;                    // the lab's ambientStrength
-  double specular = 0.5;                   // the lab's specularStrength
-  std::optional<double> range;             // an Ogre3D row, picked by range
-  Vec3 attenuation{ 1.0, 0.0045, 0.0075 }; // Kc, Kl, Kq: the lab's own example values
-  bool followCamera = false;               // given in camera coordinates, moving with the camera
 };
 
 struct ObjectSpec
@@ -71,7 +52,7 @@ struct Scene
   CameraSpec camera; // a camera left out is reset to fit the scene
   std::optional<Vec3> background;
   std::optional<std::string> shading;
-  std::optional<std::vector<LightSpec>> lights; // none given: the default light rig
+  std::optional<std::vector<LightParameters>> lights; // none given: the default light rig
   std::vector<ObjectSpec> objects;
   std::vector<ScatterSpec> scatters;
 };
@@ -91,7 +72,7 @@ void overlaySettings(Scene& scene, const Scene& given);
 
 /// Parses one --light value: dir:DX,DY,DZ[:color=R,G,B][:ambient=A][:specular=S] or
 /// point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=...][:ambient=...][:specular=...].
-LightSpec parseLightOption(const std::string& text);
+LightParameters parseLightOption(const std::string& text);
 
 /// "X,Y,Z" (or any count of numbers); nothing when the text is not exactly that.
 std::optional<std::vector<double>> parseNumbers(const std::string& text, size_t count);

@@ -210,7 +210,7 @@ double sceneDiagonal(vtkRenderer* renderer)
 }
 
 // A small unlit sphere in the light's colour where a point light stands.
-vtkSmartPointer<vtkActor> marker(const LightSpec& light, double radius)
+vtkSmartPointer<vtkActor> marker(const LightParameters& light, double radius)
 {
   vtkNew<vtkSphereSource> sphere;
   sphere->SetRadius(radius);
@@ -221,43 +221,22 @@ vtkSmartPointer<vtkActor> marker(const LightSpec& light, double radius)
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   actor->GetProperty()->LightingOff();
-  const double brightest = std::max({ light.color[0], light.color[1], light.color[2], 1.0 });
-  actor->GetProperty()->SetColor(light.color[0] / brightest, light.color[1] / brightest, light.color[2] / brightest);
+  const double brightest = std::max({ light.colour[0], light.colour[1], light.colour[2], 1.0 });
+  actor->GetProperty()->SetColor(light.colour[0] / brightest, light.colour[1] / brightest, light.colour[2] / brightest);
   actor->SetPosition(light.position[0], light.position[1], light.position[2]);
   actor->SetPickable(false);
   return actor;
 }
 }
 
-vtkSmartPointer<vtkLight> makeLight(const LightSpec& spec)
+std::vector<LightParameters> defaultLightRig()
 {
-  vtkSmartPointer<vtkLabLight> light;
-  if (spec.type == LightSpec::Type::Point)
-  {
-    const Attenuation attenuation = spec.range
-      ? attenuationForRange(*spec.range).preset.attenuation
-      : Attenuation{ spec.attenuation[0], spec.attenuation[1], spec.attenuation[2] };
-    light = makePointLight(spec.position, attenuation, spec.color, spec.ambient, spec.specular);
-  }
-  else
-  {
-    light = makeDirectionalLight(spec.direction, spec.color, spec.ambient, spec.specular);
-  }
-  if (spec.followCamera)
-  {
-    light->SetLightTypeToCameraLight(); // the same numbers, read in camera coordinates
-  }
-  return light;
-}
-
-std::vector<LightSpec> defaultLightRig()
-{
-  LightSpec key;
+  LightParameters key;
   key.direction = { 0.35, -0.45, -1 };
   key.followCamera = true;
-  LightSpec fill = key; // softer, from the right, so that the key light's shadow side shows
+  LightParameters fill = key; // softer, from the right, so that the key light's shadow side shows
   fill.direction = { -0.6, -0.1, -1 };
-  fill.color = { 0.45, 0.45, 0.5 };
+  fill.colour = { 0.45, 0.45, 0.5 };
   fill.ambient = 0.05;
   fill.specular = 0.1;
   return { key, fill };
@@ -290,11 +269,11 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
   BuiltScene built;
   built.size = sceneDiagonal(renderer);
   built.specs = scene.lights ? *scene.lights : defaultLightRig();
-  for (const LightSpec& spec : built.specs)
+  for (const LightParameters& spec : built.specs)
   {
     built.lights.push_back(makeLight(spec));
     renderer->AddLight(built.lights.back());
-    const bool placed = spec.type == LightSpec::Type::Point && !spec.followCamera;
+    const bool placed = spec.isPoint() && !spec.followCamera;
     built.markers.push_back(placed ? marker(spec, 0.004 * built.size) : nullptr);
   }
   const auto model = parseShadingModel(scene.shading.value_or("blinn-phong"));

@@ -19,7 +19,7 @@ namespace lablight
 {
 struct BuiltScene
 {
-  std::vector<LightSpec> specs;                   // the lights as described
+  std::vector<LightParameters> specs;             // the lights as described
   std::vector<vtkSmartPointer<vtkLight>> lights;  // as built, in the same order
   std::vector<vtkSmartPointer<vtkActor>> markers; // per light: its marker, or null
   double size = 1;                                // the diagonal of the objects' bounds
@@ -35,12 +35,9 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
 /// Points the camera as the scene says; the parts left out come from a reset to fit.
 void placeCamera(const CameraSpec& camera, vtkRenderer* renderer);
 
-/// The light a LightSpec describes (world space, or camera space when it follows it).
-vtkSmartPointer<vtkLight> makeLight(const LightSpec& spec);
-
 /// The lights used when neither the scene nor the command line gives any: one light
 /// from above the camera's left shoulder, following the camera.
-std::vector<LightSpec> defaultLightRig();
+std::vector<LightParameters> defaultLightRig();
 }
 
 #endif

@@ -38,11 +38,6 @@ void forEachLabMapper(vtkRenderer* renderer, Change change)
   }
 }
 
-bool isPointLight(const LightSpec& spec)
-{
-  return spec.type == LightSpec::Type::Point;
-}
-
 // The Ogre3D row a light's coefficients are, or -1.
 int rowOf(const vtkLight* light)
 {
@@ -82,7 +77,7 @@ LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera,
 {
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
-    this->Rows.push_back(isPointLight(this->Scene.specs[i]) ? rowOf(this->Scene.lights[i]) : -1);
+    this->Rows.push_back(this->Scene.specs[i].isPoint() ? rowOf(this->Scene.lights[i]) : -1);
   }
   this->selectNextPointLight();
   this->setMaps(maps);
@@ -128,7 +123,7 @@ void LabViewer::selectNextPointLight()
   for (int step = 1; step <= count; ++step)
   {
     const int candidate = (this->Selected + step + count) % count;
-    if (isPointLight(this->Scene.specs[candidate]))
+    if (this->Scene.specs[candidate].isPoint())
     {
       this->Selected = candidate;
       break;
@@ -214,12 +209,12 @@ std::string LabViewer::legend() const
   text << shadingModelName(this->Model) << ", maps " << (this->Maps ? "on" : "off");
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
-    const LightSpec& spec = this->Scene.specs[i];
+    const LightParameters& spec = this->Scene.specs[i];
     text << "\n"
          << (static_cast<int>(i) == this->Selected ? '>' : ' ') << (i + 1) << ' '
-         << (isPointLight(spec) ? "point" : "directional") << (spec.followCamera ? " (camera)" : "")
+         << (spec.isPoint() ? "point" : "directional") << (spec.followCamera ? " (camera)" : "")
          << (this->lightOn(i) ? "" : " off");
-    if (isPointLight(spec))
+    if (spec.isPoint())
     {
       const int row = this->Rows[i];
       if (row >= 0)

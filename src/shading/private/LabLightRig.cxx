@@ -1,6 +1,6 @@
 #include "LabLightRig.h"
 
-#include "vtkLabLight.h"
+#include "LabLights.h"
 
 #include <vtkCamera.h>
 #include <vtkLightCollection.h>
@@ -8,6 +8,7 @@
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 
+#include <array>
 #include <atomic>
 #include <string>
 
@@ -60,22 +61,28 @@ void warnOnce(std::atomic<bool>& warned, const std::string& line)
   }
 }
 
-Vec3f transformed(vtkMatrix4x4* view, const double p[3], double w)
+Vec3 transformed(vtkMatrix4x4* view, const double p[3], double w)
 {
-  Vec3f out;
+  Vec3 out;
   for (int r = 0; r < 3; ++r)
   {
-    out[r] = static_cast<float>(view->GetElement(r, 0) * p[0] + view->GetElement(r, 1) * p[1] +
-      view->GetElement(r, 2) * p[2] + view->GetElement(r, 3) * w);
+    out[r] = view->GetElement(r, 0) * p[0] + view->GetElement(r, 1) * p[1] + view->GetElement(r, 2) * p[2] +
+      view->GetElement(r, 3) * w;
   }
   return out;
 }
 
-Vec3f colourOf(vtkLight* light)
+Vec3 colourOf(vtkLight* light)
 {
   const double* c = light->GetDiffuseColor();
   const double i = light->GetIntensity();
-  return { float(i * c[0]), float(i * c[1]), float(i * c[2]) };
+  return { i * c[0], i * c[1], i * c[2] };
+}
+
+// A uniform's vec3: float, as the shader reads it.
+std::array<float, 3> uniform3(const Vec3& v)
+{
+  return { float(v[0]), float(v[1]), float(v[2]) };
 }
 }
 
@@ -100,8 +107,8 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
     }
     double position[3];
     light->GetTransformedPosition(position);
-    const auto ambient = static_cast<float>(vtkLabLight::AmbientStrengthOf(light));
-    const auto specular = static_cast<float>(vtkLabLight::SpecularStrengthOf(light));
+    const double ambient = vtkLabLight::AmbientStrengthOf(light);
+    const double specular = vtkLabLight::SpecularStrengthOf(light);
     if (!light->GetPositional())
     {
       if (int(rig.directional.size()) == maxDirectionalLights)
@@ -114,7 +121,8 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
       double focal[3];
       light->GetTransformedFocalPoint(focal);
       const double direction[3] = { focal[0] - position[0], focal[1] - position[1], focal[2] - position[2] };
-      rig.directional.push_back({ transformed(view, direction, 0.0), colourOf(light), ambient, specular });
+      rig.directional.push_back(
+        directionalLight(transformed(view, direction, 0.0), colourOf(light), ambient, specular));
     }
     else if (light->GetConeAngle() >= 90.0)
     {
@@ -126,8 +134,8 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
         continue;
       }
       const double* att = light->GetAttenuationValues();
-      rig.point.push_back({ transformed(view, position, 1.0), colourOf(light),
-        { float(att[0]), float(att[1]), float(att[2]) }, ambient, specular });
+      rig.point.push_back(
+        pointLight(transformed(view, position, 1.0), { att[0], att[1], att[2] }, colourOf(light), ambient, specular));
     }
     else
     {
@@ -144,20 +152,21 @@ void sendLightRig(vtkShaderProgram* program, const LightRig& rig)
   const LightUniformNames& names = lightUniformNames();
   for (size_t i = 0; i < rig.directional.size(); ++i)
   {
-    const DirectionalLight& light = rig.directional[i];
-    program->SetUniform3f(names.directional[i].direction.c_str(), light.direction.data());
-    program->SetUniform3f(names.directional[i].colour.c_str(), light.colour.data());
-    program->SetUniformf(names.directional[i].ambientStrength.c_str(), light.ambientStrength);
-    program->SetUniformf(names.directional[i].specularStrength.c_str(), light.specularStrength);
+    const LightParameters& light = rig.directional[i];
+    program->SetUniform3f(names.directional[i].direction.c_str(), uniform3(light.direction).data());
+    program->SetUniform3f(names.directional[i].colour.c_str(), uniform3(light.colour).data());
+    program->SetUniformf(names.directional[i].ambientStrength.c_str(), float(light.ambient));
+    program->SetUniformf(names.directional[i].specularStrength.c_str(), float(light.specular));
   }
   for (size_t i = 0; i < rig.point.size(); ++i)
   {
-    const PointLight& light = rig.point[i];
-    program->SetUniform3f(names.point[i].position.c_str(), light.position.data());
-    program->SetUniform3f(names.point[i].colour.c_str(), light.colour.data());
-    program->SetUniform3f(names.point[i].attenuation.c_str(), light.attenuation.data());
-    program->SetUniformf(names.point[i].ambientStrength.c_str(), light.ambientStrength);
-    program->SetUniformf(names.point[i].specularStrength.c_str(), light.specularStrength);
+    const LightParameters& light = rig.point[i];
+    const Attenuation& k = light.attenuation;
+    program->SetUniform3f(names.point[i].position.c_str(), uniform3(light.position).data());
+    program->SetUniform3f(names.point[i].colour.c_str(), uniform3(light.colour).data());
+    program->SetUniform3f(names.point[i].attenuation.c_str(), uniform3({ k.constant, k.linear, k.quadratic }).data());
+    program->SetUniformf(names.point[i].ambientStrength.c_str(), float(light.ambient));
+    program->SetUniformf(names.point[i].specularStrength.c_str(), float(light.specular));
   }
 }
 }

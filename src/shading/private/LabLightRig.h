@@ -2,9 +2,8 @@
 #ifndef LabLightRig_h
 #define LabLightRig_h
 
-#include "LabLights.h"
+#include "LabLightParameters.h"
 
-#include <array>
 #include <vector>
 
 class vtkRenderer;
@@ -12,29 +11,12 @@ class vtkShaderProgram;
 
 namespace lablight
 {
-using Vec3f = std::array<float, 3>;
-
-struct DirectionalLight
-{
-  Vec3f direction; // eye space, the way the light travels
-  Vec3f colour;
-  float ambientStrength;
-  float specularStrength;
-};
-
-struct PointLight
-{
-  Vec3f position; // eye space
-  Vec3f colour;
-  Vec3f attenuation; // Kc, Kl, Kq
-  float ambientStrength;
-  float specularStrength;
-};
-
+/// The lights in eye space, in the lab's parameters (the shader's DirLight and PointLight
+/// uniforms take them as floats); a point light's attenuation is its own, not a range.
 struct LightRig
 {
-  std::vector<DirectionalLight> directional;
-  std::vector<PointLight> point;
+  std::vector<LightParameters> directional;
+  std::vector<LightParameters> point;
 };
 
 /// The renderer's lights for its active camera, the first maxDirectionalLights and

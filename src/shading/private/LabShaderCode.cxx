@@ -1,8 +1,8 @@
 #include "LabShaderCode.h"
 
-#include "LabLightRig.h"
 #include "LabLightingDec.h"
 #include "LabLightingImpl.h"
+#include "LabLights.h"
 
 #include <algorithm>
 
