@@ -2,9 +2,14 @@
 # cli/ (the command line), scene/ (scene files and building them in VTK), output/ (PNG
 # files and baselines), viewer/ (the window and its keys).
 add_library(LabLightApp STATIC
+  LabValueRanges.cxx
+  cli/LabLightOption.cxx
+  cli/LabNumbers.cxx
   cli/LabOptions.cxx
   output/LabReference.cxx
   output/LabRender.cxx
+  scene/LabJsonFile.cxx
+  scene/LabModels.cxx
   scene/LabScene.cxx
   scene/LabSceneBuilder.cxx
   viewer/LabViewer.cxx

@@ -1,5 +1,6 @@
 // lablight: meshes and scenes under the lab's lighting, in a window or straight to a PNG.
 #include "LabBackend.h"
+#include "LabError.h"
 #include "LabExitCode.h"
 #include "LabOSMesa.h"
 #include "LabOptions.h"
@@ -26,12 +27,6 @@ using namespace lablight;
 
 namespace
 {
-int fail(int code, const std::string& line)
-{
-  std::cerr << "lablight: " << line << "\n";
-  return code;
-}
-
 // The lab8 demo scene: installed beside the program, else in the source tree it was built from.
 std::string demoScene()
 {
@@ -79,16 +74,23 @@ Progress loadProgress(bool quiet)
   };
 }
 
-// Writes the render, compares it with the baseline when asked; returns the exit code.
+// Throws Error with the line of an output that cannot be written.
+void written(const std::string& why)
+{
+  if (!why.empty())
+  {
+    throw Error(exitcode::badInput, why);
+  }
+}
+
+// Writes the render, compares it with the baseline when asked; returns the exit code, or
+// throws Error.
 int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& output)
 {
   vtkSmartPointer<vtkImageData> image = snapshot(window);
   if (!options.output.empty())
   {
-    if (std::string why = output.write(image); !why.empty())
-    {
-      return fail(exitcode::badInput, why);
-    }
+    written(output.write(image));
   }
   if (options.reference.empty())
   {
@@ -97,20 +99,17 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
   const ReferenceComparison comparison = compareWithReference(image, options.reference, options.referenceThreshold);
   if (comparison.baselineMissing)
   {
-    const std::string why = writePngFile(options.reference, image);
-    return why.empty() ? fail(exitcode::referenceMismatch,
-                           options.reference +
-                             ": no baseline; the render was written there: look at it, "
-                             "and keep it if it is right")
-                       : fail(exitcode::badInput, why);
+    written(writePngFile(options.reference, image));
+    throw Error(exitcode::referenceMismatch,
+      options.reference + ": no baseline; the render was written there: look at it, and keep it if it is right");
   }
   if (comparison.unreadable)
   {
-    return fail(exitcode::badInput, comparison.problem);
+    throw Error(exitcode::badInput, comparison.problem);
   }
   if (!comparison.problem.empty())
   {
-    return fail(exitcode::referenceMismatch, options.reference + ": " + comparison.problem);
+    throw Error(exitcode::referenceMismatch, options.reference + ": " + comparison.problem);
   }
   if (!options.quiet)
   {
@@ -125,19 +124,19 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
     ? std::filesystem::path(options.reference).replace_extension(".render.png").string()
     : options.output;
   const std::string difference = std::filesystem::path(render).replace_extension(".diff.png").string();
-  std::string why = options.output.empty() ? writePngFile(render, image) : std::string();
-  why = why.empty() ? writePngFile(difference, comparison.difference) : why;
-  if (!why.empty())
+  if (options.output.empty())
   {
-    return fail(exitcode::badInput, why);
+    written(writePngFile(render, image));
   }
-  return fail(exitcode::referenceMismatch,
+  written(writePngFile(difference, comparison.difference));
+  throw Error(exitcode::referenceMismatch,
     options.reference + ": the render differs (error " + std::to_string(comparison.error) + "); wrote " + render +
       " and " + difference);
 }
 }
 
-int main(int argc, char** argv)
+// lablight itself; every error is thrown as Error and printed by main.
+int run(int argc, char** argv)
 {
   Options options;
   if (auto stop = parseOptions(argc, argv, options))
@@ -148,41 +147,30 @@ int main(int argc, char** argv)
   const bool onScreen = options.output.empty() && options.reference.empty();
   if (onScreen && !(options.backend == Backend::Auto || options.backend == Backend::X))
   {
-    return fail(
+    throw Error(
       exitcode::badUsage, std::string("--backend ") + backendName(options.backend) + " is headless: give --output");
   }
   if (onScreen && !displayReachable())
   {
-    return fail(exitcode::badUsage, "no display to open a window on: give --output PNG");
+    throw Error(exitcode::badUsage, "no display to open a window on: give --output PNG");
   }
-  Scene scene;
-  try
-  {
-    scene = sceneOf(options);
-  }
-  catch (const SceneError& e)
-  {
-    return fail(exitcode::badInput, e.what());
-  }
+  const Scene scene = sceneOf(options);
 
   RenderWindowStart start = startRenderWindow(options.backend, onScreen);
   if (start.needsOSMesaPreload)
   {
     const std::string why = restartWithOSMesa(argv); // returns only on failure
-    return fail(exitcode::backendFailure, std::string("osmesa: ") + why);
+    throw Error(exitcode::backendFailure, std::string("osmesa: ") + why);
   }
   if (!start.window)
   {
-    return fail(exitcode::backendFailure, std::string(backendName(start.backend)) + ": " + start.error);
+    throw Error(exitcode::backendFailure, std::string(backendName(start.backend)) + ": " + start.error);
   }
   // Reserved only now: the OSMesa restart above would leave a temporary file behind.
   PngOutput output(options.output);
   if (!options.output.empty())
   {
-    if (std::string why = output.reserve(); !why.empty())
-    {
-      return fail(exitcode::badInput, why);
-    }
+    written(output.reserve());
   }
   vtkRenderWindow* window = start.window;
   window->SetSize(options.width, options.height);
@@ -190,18 +178,8 @@ int main(int argc, char** argv)
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.05, 0.05, 0.08);
   window->AddRenderer(renderer);
-  BuiltScene built;
-  try
-  {
-    built = buildScene(scene, renderer, { !options.quiet, options.verbose }, loadProgress(options.quiet));
-  }
-  catch (const SceneError& e)
-  {
-    return fail(exitcode::badInput, e.what());
-  }
-  LabViewer viewer(
-    renderer, built, scene.camera, *parseShadingModel(scene.shading.value_or("blinn-phong")), !options.noMaps);
-
+  BuiltScene built =
+    buildScene(scene, renderer, { !options.quiet, options.verbose }, loadProgress(options.quiet), !options.noMaps);
   if (!onScreen)
   {
     const int code = writeAndCompare(window, options, output);
@@ -211,6 +189,7 @@ int main(int argc, char** argv)
     }
     return code;
   }
+  LabViewer viewer(renderer, std::move(built), scene.camera);
   viewer.showOverlays();
   vtkNew<vtkRenderWindowInteractor> interactor;
   vtkNew<vtkLabInteractorStyle> style;
@@ -220,4 +199,17 @@ int main(int argc, char** argv)
   window->Render();
   interactor->Start();
   return exitcode::done;
+}
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(argc, argv);
+  }
+  catch (const Error& e)
+  {
+    std::cerr << "lablight: " << e.what() << "\n";
+    return e.code;
+  }
 }

@@ -37,29 +37,27 @@ int applyLabShading(vtkRenderer* renderer, ShadingModel model)
   int others = 0;
   // Actors that shared a mapper share its lab replacement, so their geometry is uploaded once.
   std::map<vtkMapper*, vtkSmartPointer<vtkLabPolyDataMapper>> replacements;
-  vtkActorCollection* actors = renderer->GetActors();
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
-  while (vtkActor* actor = actors->GetNextActor(it))
-  {
-    if (auto* lab = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
+  forEachActor(renderer,
+    [&](vtkActor* actor)
     {
-      lab->SetShadingModel(model);
-      continue;
-    }
-    auto* plain = plainMapper(actor->GetMapper());
-    if (!plain)
-    {
-      ++others;
-      continue;
-    }
-    auto& lab = replacements[plain];
-    if (!lab)
-    {
-      lab = labReplacement(plain, model);
-    }
-    actor->SetMapper(lab);
-  }
+      if (auto* lab = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
+      {
+        lab->SetShadingModel(model);
+        return;
+      }
+      auto* plain = plainMapper(actor->GetMapper());
+      if (!plain)
+      {
+        ++others;
+        return;
+      }
+      auto& lab = replacements[plain];
+      if (!lab)
+      {
+        lab = labReplacement(plain, model);
+      }
+      actor->SetMapper(lab);
+    });
   return others;
 }
 
@@ -76,5 +74,28 @@ bool applyLabShading(vtkActor* actor, ShadingModel model)
     actor->SetMapper(labReplacement(plain, model));
   }
   return plain != nullptr;
+}
+
+void forEachActor(vtkRenderer* renderer, const std::function<void(vtkActor*)>& visit)
+{
+  vtkActorCollection* actors = renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    visit(actor);
+  }
+}
+
+void forEachLabMapper(vtkRenderer* renderer, const std::function<void(vtkLabPolyDataMapper*)>& change)
+{
+  forEachActor(renderer,
+    [&change](vtkActor* actor)
+    {
+      if (auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
+      {
+        change(mapper);
+      }
+    });
 }
 }

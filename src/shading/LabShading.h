@@ -4,7 +4,10 @@
 
 #include "LabShadingModel.h"
 
+#include <functional>
+
 class vtkActor;
+class vtkLabPolyDataMapper;
 class vtkRenderer;
 
 namespace lablight
@@ -22,6 +25,13 @@ bool applyLabShading(vtkActor* actor, ShadingModel model = ShadingModel::BlinnPh
 /// sent on each draw. For surfaces drawn by an OpenGL polydata mapper (false for others);
 /// the actor's own fragment shader replacements give way to the lab's.
 bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model = ShadingModel::BlinnPhong);
+
+/// Calls `visit` with each actor of the renderer, in the renderer's order.
+void forEachActor(vtkRenderer* renderer, const std::function<void(vtkActor*)>& visit);
+
+/// Calls `change` with the mapper of each actor drawn by a vtkLabPolyDataMapper (to switch
+/// the model or the maps of a whole scene).
+void forEachLabMapper(vtkRenderer* renderer, const std::function<void(vtkLabPolyDataMapper*)>& change);
 }
 
 #endif

@@ -96,9 +96,10 @@ TEST(App, OptionsChangeTheImage)
 
 TEST(App, AViewUpAlongTheLineOfSightStillShowsTheScene)
 {
-  const labtest::Image top = render("top.png",
-    { scenes + "lab-flat.json", "--camera-position", "0,10,0", "--camera-focal-point", "0,0,0", "--camera-view-up",
-      "0,1,0" });
+  // The scene's focal point (0, 0.55, 0) with the options' position and up: neither alone
+  // is wrong, so the camera takes the nearest axis across the line of sight.
+  const labtest::Image top =
+    render("top.png", { scenes + "lab-flat.json", "--camera-position", "0,10,0", "--camera-view-up", "0,1,0" });
   EXPECT_GT(labtest::luminanceDeviation(top), 10.0) << "a camera with no up draws nothing";
 }
 
@@ -113,11 +114,20 @@ TEST(App, BadOptionsAreOneLineAndExitTwo)
     { "--light", "spot:0,0,0" }, 2, "--light 'spot:0,0,0': unknown light type 'spot' (expected dir or point)");
   expectFailure({ "--camera-position", "1,2" }, 2, "--camera-position: expected three numbers X,Y,Z, got '1,2'");
   expectFailure({ "--camera-view-up", "0,0,0" }, 2, "--camera-view-up: a direction cannot be zero");
+  expectFailure({ "--camera-position", "0,10,0", "--camera-focal-point", "0,0,0", "--camera-view-up", "0,2,0" }, 2,
+    "--camera-view-up: it lies along the line of sight");
+  expectFailure({ "--camera-position", "1,2,3", "--camera-focal-point", "1,2,3" }, 2,
+    "--camera-focal-point: the camera cannot look at its own position");
   expectFailure(
     { "--camera-view-angle", "200" }, 2, "--camera-view-angle: expected degrees between 0 and 180, got '200'");
   expectFailure({ "--reference-threshold", "-1", "--reference", out("ref.png") }, 2,
     "--reference-threshold: expected a number of at least 0");
   expectFailure({ "--verbose", "--quiet" }, 2, "--verbose and --quiet: give one of them");
+  expectFailure(
+    { "--light", "point:1e308,0,0" }, 2, "--light 'point:1e308,0,0': position: 1e+308 is out of range [-1e+09, 1e+09]");
+  expectFailure(
+    { "--light", "dir:0,-1e10,0" }, 2, "--light 'dir:0,-1e10,0': direction: -1e+10 is out of range [-1e+09, 1e+09]");
+  expectFailure({ "--camera-position", "0,1e308,0" }, 2, "--camera-position: 1e+308 is out of range [-1e+09, 1e+09]");
   expectFailure({ "--frobnicate" }, 2, "The following argument was not expected: --frobnicate (see --help)");
 }
 
@@ -136,6 +146,9 @@ TEST(App, BadFilesAreOneLineAndExitOne)
   expectFailure({ folder + "/model.stl" }, 1, folder + "/model.stl: not an .obj model or a .json scene");
   expectFailure({ folder + "/none.json" }, 1, folder + "/none.json: no such file");
   expectFailure({ folder + "/none.obj" }, 1, folder + "/none.obj: no such file");
+  const std::string overflow = folder + "/overflow.json";
+  std::ofstream(overflow) << "{\"objects\": [\n  {\"model\": \"crate.obj\", \"position\": [1e999, 0, 0]}]}";
+  expectFailure({ overflow }, 1, overflow + ": line 2, column 43: objects[0].position[0]: 1e999 is out of range");
 }
 
 TEST(App, VTKsOwnMessagesAreOursAndOneLine)

@@ -1,4 +1,8 @@
 // Scene files and --light options: what they read, and the one line each mistake gets.
+#include "LabError.h"
+#include "LabExitCode.h"
+#include "LabLightOption.h"
+#include "LabNumbers.h"
 #include "LabScene.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +12,6 @@
 
 namespace fs = std::filesystem;
 using lablight::LightParameters;
-using lablight::SceneError;
 
 namespace
 {
@@ -37,8 +40,9 @@ protected:
     {
       this->load(text);
     }
-    catch (const SceneError& e)
+    catch (const lablight::Error& e)
     {
+      EXPECT_EQ(e.code, lablight::exitcode::badInput) << text;
       return e.what();
     }
     return "";
@@ -73,7 +77,7 @@ TEST_F(SceneFile, ReadsTheDocumentedExample)
   EXPECT_EQ(*scene.camera.position, (lablight::Vec3{ 0, 3, 12 }));
   EXPECT_EQ(*scene.camera.viewAngle, 30);
   EXPECT_EQ(*scene.background, (lablight::Vec3{ 0.05, 0.05, 0.08 }));
-  EXPECT_EQ(*scene.shading, "blinn-phong");
+  EXPECT_EQ(*scene.shading, lablight::ShadingModel::BlinnPhong);
   ASSERT_EQ(scene.lights->size(), 3u);
   const LightParameters& sun = (*scene.lights)[0];
   EXPECT_EQ(sun.type, LightParameters::Type::Directional);
@@ -175,15 +179,25 @@ TEST_F(SceneFile, SyntaxErrorsNameTheLine)
       "expected '[', '{', or a literal");
 }
 
+TEST_F(SceneFile, NumbersBeyondADoubleNameTheLineAndTheKeyPath)
+{
+  EXPECT_EQ(this->error("{\"objects\": [{\"model\": \"../models/crate.obj\", \"position\": [1e999, 0, 0]}]}"),
+    this->path() + ": line 1, column 64: objects[0].position[0]: 1e999 is out of range");
+  EXPECT_EQ(this->error("{\"lights\": [{}, {\"type\": \"point\", \"position\": [0, -1e400, 0]}]}"),
+    this->path() + ": line 1, column 56: lights[1].position[1]: -1e400 is out of range");
+  EXPECT_EQ(this->error("1e999"), this->path() + ": line 1, column 5: 1e999 is out of range");
+}
+
 TEST_F(SceneFile, MissingFile)
 {
-  EXPECT_THROW(lablight::loadScene((this->folder / "none.json").string()), SceneError);
+  EXPECT_THROW(lablight::loadScene((this->folder / "none.json").string()), lablight::Error);
   try
   {
     lablight::loadScene((this->folder / "none.json").string());
   }
-  catch (const SceneError& e)
+  catch (const lablight::Error& e)
   {
+    EXPECT_EQ(e.code, lablight::exitcode::badInput);
     EXPECT_EQ(std::string(e.what()), (this->folder / "none.json").string() + ": no such file");
   }
 }
@@ -229,8 +243,9 @@ TEST(LightOption, EveryMistakeGetsItsLine)
       lablight::parseLightOption(text);
       ADD_FAILURE() << text << " was accepted";
     }
-    catch (const SceneError& e)
+    catch (const lablight::Error& e)
     {
+      EXPECT_EQ(e.code, lablight::exitcode::badUsage) << text;
       EXPECT_EQ(std::string(e.what()), "--light '" + text + "': " + message);
     }
   }

@@ -35,8 +35,9 @@ protected:
     this->window->AddRenderer(this->renderer);
     const lablight::Scene scene = lablight::loadScene(labtest::sourcePath("data/scenes/lab8.json"));
     this->built = lablight::buildScene(scene, this->renderer, { false, false });
-    this->viewer =
-      std::make_unique<lablight::LabViewer>(this->renderer, this->built, scene.camera, ShadingModel::BlinnPhong, true);
+    this->viewer = std::make_unique<lablight::LabViewer>(this->renderer, this->built, scene.camera);
+    ASSERT_EQ(this->viewer->shading(), ShadingModel::BlinnPhong) << "the scene's model, by default";
+    ASSERT_TRUE(this->viewer->maps());
     this->viewer->showOverlays();
     this->style->SetViewer(this->viewer.get());
     this->style->SetMessages(&this->messages);

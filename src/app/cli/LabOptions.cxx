@@ -1,10 +1,13 @@
 #include "LabOptions.h"
 
+#include "LabError.h"
 #include "LabExitCode.h"
+#include "LabLightOption.h"
+#include "LabNumbers.h"
+#include "LabValueRanges.h"
 
 #include <CLI/CLI.hpp>
 
-#include <iostream>
 #include <sstream>
 
 namespace lablight
@@ -13,10 +16,11 @@ namespace
 {
 constexpr int maximumSide = 16384; // beyond this llvmpipe's framebuffers fail
 
-struct UsageError : std::runtime_error
+// A bad option: exit code 2 with its line.
+[[noreturn]] void usageError(const std::string& line)
 {
-  using std::runtime_error::runtime_error;
-};
+  throw Error(exitcode::badUsage, line);
+}
 
 void parseResolution(const std::string& text, int& width, int& height)
 {
@@ -26,25 +30,50 @@ void parseResolution(const std::string& text, int& width, int& height)
   long h = 0;
   if (!(in >> w >> comma >> h) || comma != ',' || !(in >> std::ws).eof())
   {
-    throw UsageError("--resolution: expected W,H (two positive integers), got '" + text + "'");
+    usageError("--resolution: expected W,H (two positive integers), got '" + text + "'");
   }
   if (w < 1 || h < 1 || w > maximumSide || h > maximumSide)
   {
-    throw UsageError(
-      "--resolution: each side must be between 1 and " + std::to_string(maximumSide) + ", got '" + text + "'");
+    usageError("--resolution: each side must be between 1 and " + std::to_string(maximumSide) + ", got '" + text + "'");
   }
   width = static_cast<int>(w);
   height = static_cast<int>(h);
 }
 
-Vec3 parseVec3(const std::string& option, const std::string& text)
+// Three numbers; a point or direction's each in the scene file's coordinate range.
+Vec3 parseVec3(const std::string& option, const std::string& text, std::optional<ValueRange> bounds = range::coordinate)
 {
   auto numbers = parseNumbers(text, 3);
   if (!numbers)
   {
-    throw UsageError(option + ": expected three numbers X,Y,Z, got '" + text + "'");
+    usageError(option + ": expected three numbers X,Y,Z, got '" + text + "'");
+  }
+  for (double c : *numbers)
+  {
+    if (bounds && !inside(c, *bounds))
+    {
+      usageError(option + ": " + outOfRange(c, *bounds));
+    }
   }
   return { (*numbers)[0], (*numbers)[1], (*numbers)[2] };
+}
+
+// The checks a scene file's camera gets, on the camera the options give.
+void checkCamera(const CameraSpec& camera)
+{
+  if (!camera.position || !camera.focalPoint)
+  {
+    return;
+  }
+  if (std::string why = lookProblem(*camera.position, *camera.focalPoint); !why.empty())
+  {
+    usageError("--camera-focal-point: " + why);
+  }
+  if (std::string why = camera.viewUp ? viewUpProblem(*camera.position, *camera.focalPoint, *camera.viewUp) : "";
+      !why.empty())
+  {
+    usageError("--camera-view-up: " + why);
+  }
 }
 
 // Options given as text, turned into values once CLI11 has read them.
@@ -52,6 +81,7 @@ struct Texts
 {
   std::string resolution = "1280,720";
   std::string backend = "auto";
+  std::string shading;
   std::string background;
   std::vector<std::string> lights;
   std::string cameraPosition;
@@ -66,34 +96,31 @@ void convert(const Texts& texts, Options& options)
   auto backend = parseBackend(texts.backend);
   if (!backend)
   {
-    throw UsageError("--backend: unknown backend '" + texts.backend + "' (expected auto, osmesa, egl or x)");
+    usageError("--backend: unknown backend '" + texts.backend + "' (expected auto, osmesa, egl or x)");
   }
   options.backend = *backend;
-  if (options.shading && *options.shading != "blinn-phong" && *options.shading != "phong")
+  if (!texts.shading.empty())
   {
-    throw UsageError("--shading: unknown model '" + *options.shading + "' (expected blinn-phong or phong)");
+    options.shading = parseShadingModel(texts.shading);
+    if (!options.shading)
+    {
+      usageError("--shading: unknown model '" + texts.shading + "' (expected blinn-phong or phong)");
+    }
   }
   if (!texts.background.empty())
   {
-    options.background = parseVec3("--background", texts.background);
+    options.background = parseVec3("--background", texts.background, std::nullopt);
     for (double c : *options.background)
     {
-      if (c < 0 || c > 1)
+      if (!inside(c, range::unitColour))
       {
-        throw UsageError("--background: each component must be between 0 and 1, got '" + texts.background + "'");
+        usageError("--background: each component must be between 0 and 1, got '" + texts.background + "'");
       }
     }
   }
-  try
+  for (const std::string& light : texts.lights)
   {
-    for (const std::string& light : texts.lights)
-    {
-      options.lights.push_back(parseLightOption(light));
-    }
-  }
-  catch (const SceneError& e)
-  {
-    throw UsageError(e.what());
+    options.lights.push_back(parseLightOption(light));
   }
   if (!texts.cameraPosition.empty())
   {
@@ -106,9 +133,9 @@ void convert(const Texts& texts, Options& options)
   if (!texts.cameraViewUp.empty())
   {
     options.camera.viewUp = parseVec3("--camera-view-up", texts.cameraViewUp);
-    if (*options.camera.viewUp == Vec3{ 0, 0, 0 })
+    if (std::string why = directionProblem(*options.camera.viewUp); !why.empty())
     {
-      throw UsageError("--camera-view-up: a direction cannot be zero");
+      usageError("--camera-view-up: " + why);
     }
   }
   if (!texts.cameraViewAngle.empty())
@@ -116,17 +143,18 @@ void convert(const Texts& texts, Options& options)
     auto degrees = parseNumbers(texts.cameraViewAngle, 1);
     if (!degrees || !((*degrees)[0] > 0 && (*degrees)[0] < 180))
     {
-      throw UsageError("--camera-view-angle: expected degrees between 0 and 180, got '" + texts.cameraViewAngle + "'");
+      usageError("--camera-view-angle: expected degrees between 0 and 180, got '" + texts.cameraViewAngle + "'");
     }
     options.camera.viewAngle = (*degrees)[0];
   }
+  checkCamera(options.camera);
   if (options.referenceThreshold < 0)
   {
-    throw UsageError("--reference-threshold: expected a number of at least 0");
+    usageError("--reference-threshold: expected a number of at least 0");
   }
   if (options.verbose && options.quiet)
   {
-    throw UsageError("--verbose and --quiet: give one of them");
+    usageError("--verbose and --quiet: give one of them");
   }
 }
 }
@@ -143,7 +171,7 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--output", options.output, "render offscreen to this PNG and exit");
   app.add_option("--resolution", texts.resolution, "image or window size W,H")->capture_default_str();
   app.add_option("--backend", texts.backend, "render backend: auto, osmesa, egl or x")->capture_default_str();
-  app.add_option("--shading", options.shading, "specular model: blinn-phong or phong");
+  app.add_option("--shading", texts.shading, "specular model: blinn-phong or phong");
   app.add_flag("--no-maps", options.noMaps, "ignore diffuse and specular maps");
   app.add_option("--background", texts.background, "background colour R,G,B in 0..1");
   app
@@ -180,13 +208,7 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   }
   catch (const CLI::ParseError& e)
   {
-    std::cerr << "lablight: " << e.what() << " (see --help)\n";
-    return exitcode::badUsage;
-  }
-  catch (const UsageError& e)
-  {
-    std::cerr << "lablight: " << e.what() << "\n";
-    return exitcode::badUsage;
+    usageError(e.what() + std::string(" (see --help)"));
   }
   return std::nullopt;
 }

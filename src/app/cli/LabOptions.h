@@ -4,6 +4,7 @@
 
 #include "LabBackend.h"
 #include "LabScene.h"
+#include "LabShadingModel.h"
 
 #include <optional>
 #include <string>
@@ -18,7 +19,7 @@ struct Options
   int width = 1280;
   int height = 720;
   Backend backend = Backend::Auto;
-  std::optional<std::string> shading; // blinn-phong or phong, over the scene's
+  std::optional<ShadingModel> shading; // over the scene's
   bool noMaps = false;
   std::optional<Vec3> background;
   std::vector<LightParameters> lights; // given: they replace the scene's
@@ -29,8 +30,8 @@ struct Options
   bool quiet = false;
 };
 
-/// Parses argv; returns an exit code when the program should stop now (help, version,
-/// bad usage, with the message already printed), or nothing to go on.
+/// Parses argv; returns an exit code when the program should stop now (help, version, with
+/// the text already printed), or nothing to go on. Throws Error (bad usage) for a bad option.
 std::optional<int> parseOptions(int argc, char** argv, Options& options);
 }
 

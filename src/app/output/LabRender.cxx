@@ -1,14 +1,7 @@
 #include "LabRender.h"
 
-#include "LabScene.h"
-
-#include "vtkLabOBJImporter.h"
-
-#include <vtkActor.h>
 #include <vtkImageData.h>
 #include <vtkPNGWriter.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -17,46 +10,11 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <iostream>
 
 namespace fs = std::filesystem;
 
 namespace lablight
 {
-std::string importActors(
-  const std::string& path, vtkRenderer* renderer, ImportLog log, std::vector<vtkSmartPointer<vtkActor>>& actors)
-{
-  if (std::string why = fileProblem(path); !why.empty())
-  {
-    return why;
-  }
-  vtkNew<vtkLabOBJImporter> importer;
-  importer->SetFileName(path.c_str());
-  importer->SetRenderWindow(renderer->GetRenderWindow());
-  importer->Update();
-  const auto print = [](const std::vector<std::string>& lines)
-  {
-    for (const std::string& line : lines)
-    {
-      std::cerr << "lablight: warning: " << line << "\n";
-    }
-  };
-  if (!importer->GetErrorMessage().empty())
-  {
-    return importer->GetErrorMessage();
-  }
-  if (log.warnings)
-  {
-    print(importer->GetWarnings());
-  }
-  if (log.details)
-  {
-    print(importer->GetDetails());
-  }
-  actors = importer->GetImportedActors();
-  return {};
-}
-
 PngOutput::PngOutput(std::string path)
   : Path(std::move(path))
 {

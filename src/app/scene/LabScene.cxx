@@ -1,6 +1,9 @@
 #include "LabScene.h"
 
-#include <nlohmann/json.hpp>
+#include "LabError.h"
+#include "LabExitCode.h"
+#include "LabJsonFile.h"
+#include "LabValueRanges.h"
 
 #include <cctype>
 #include <cmath>
@@ -17,50 +20,6 @@ namespace lablight
 {
 namespace
 {
-// The bounds that scene files and --light options share.
-struct Bounds
-{
-  double low;
-  double high;
-};
-constexpr double huge = 1e9;
-constexpr Bounds anyCoordinate{ -huge, huge };
-constexpr Bounds strength{ 0, 1 };          // ambient and specular strengths
-constexpr Bounds colorComponent{ 0, 1000 }; // above 1 is a brighter light
-constexpr Bounds lightRange{ 1e-6, huge };
-constexpr Bounds coefficient{ 0, huge };
-constexpr Bounds unitColor{ 0, 1 };
-constexpr Bounds viewAngle{ 1e-3, 179 };
-constexpr Bounds positiveScale{ 1e-9, huge };
-
-std::string describe(double value)
-{
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
-std::string outOfRange(double value, Bounds bounds)
-{
-  return describe(value) + " is out of range [" + describe(bounds.low) + ", " + describe(bounds.high) + "]";
-}
-
-bool inside(double value, Bounds bounds)
-{
-  return std::isfinite(value) && value >= bounds.low && value <= bounds.high;
-}
-
-bool isZero(const Vec3& v)
-{
-  return v[0] == 0 && v[1] == 0 && v[2] == 0;
-}
-
-// Errors of lights and attenuation shared by the scene file and --light.
-std::string checkAttenuation(const Attenuation& k)
-{
-  return k.constant > 0 ? std::string() : "Kc must be above 0 (the light would divide by zero)";
-}
-
 // One JSON value with its key path, for checks whose errors name file and path.
 class Checked
 {
@@ -74,7 +33,7 @@ public:
 
   [[noreturn]] void fail(const std::string& what) const
   {
-    throw SceneError(this->File + ": " + (this->Path.empty() ? "" : this->Path + ": ") + what);
+    throw Error(exitcode::badInput, this->File + ": " + (this->Path.empty() ? "" : this->Path + ": ") + what);
   }
 
   const std::string& path() const { return this->Path; }
@@ -125,7 +84,7 @@ public:
     return items;
   }
 
-  double number(Bounds bounds) const
+  double number(ValueRange bounds) const
   {
     if (!this->Value.is_number())
     {
@@ -182,7 +141,7 @@ public:
     this->fail("unknown value '" + value + "' (expected " + list + ")");
   }
 
-  Vec3 vec3(Bounds bounds) const
+  Vec3 vec3(ValueRange bounds) const
   {
     const std::vector<Checked> items = this->array();
     if (items.size() != 3)
@@ -194,10 +153,10 @@ public:
 
   Vec3 direction() const
   {
-    const Vec3 value = this->vec3(anyCoordinate);
-    if (isZero(value))
+    const Vec3 value = this->vec3(range::coordinate);
+    if (std::string why = directionProblem(value); !why.empty())
     {
-      this->fail("a direction cannot be zero");
+      this->fail(why);
     }
     return value;
   }
@@ -231,20 +190,20 @@ LightParameters readLight(const Checked& node)
   {
     node.onlyKeys({ "type", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera" });
     light.type = LightParameters::Type::Point;
-    light.position = node.at("position").vec3(anyCoordinate);
+    light.position = node.at("position").vec3(range::coordinate);
     if (node.has("range") && node.has("attenuation"))
     {
       node.at("attenuation").fail("give range or attenuation, not both");
     }
     if (node.has("range"))
     {
-      light.range = node.at("range").number(lightRange);
+      light.range = node.at("range").number(range::lightRange);
     }
     if (node.has("attenuation"))
     {
-      const Vec3 k = node.at("attenuation").vec3(coefficient);
+      const Vec3 k = node.at("attenuation").vec3(range::coefficient);
       light.attenuation = { k[0], k[1], k[2] };
-      if (std::string why = checkAttenuation(light.attenuation); !why.empty())
+      if (std::string why = attenuationProblem(light.attenuation); !why.empty())
       {
         node.at("attenuation").fail(why);
       }
@@ -257,15 +216,15 @@ LightParameters readLight(const Checked& node)
   }
   if (node.has("color"))
   {
-    light.colour = node.at("color").vec3(colorComponent);
+    light.colour = node.at("color").vec3(range::lightColour);
   }
   if (node.has("ambient"))
   {
-    light.ambient = node.at("ambient").number(strength);
+    light.ambient = node.at("ambient").number(range::strength);
   }
   if (node.has("specular"))
   {
-    light.specular = node.at("specular").number(strength);
+    light.specular = node.at("specular").number(range::strength);
   }
   if (node.has("follow_camera"))
   {
@@ -281,9 +240,9 @@ Vec3 readScale(const Checked& node)
     const Checked scale = node.at("scale"); // one number, or three
     if (!scale.isNumber())
     {
-      return scale.vec3(positiveScale);
+      return scale.vec3(range::scale);
     }
-    const double uniform = scale.number(positiveScale);
+    const double uniform = scale.number(range::scale);
     return { uniform, uniform, uniform };
   }
   return { 1, 1, 1 };
@@ -303,8 +262,8 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
     {
       spec.seed = static_cast<unsigned>(scatter.at("seed").integer(0, 4294967295LL));
     }
-    spec.min = scatter.at("min").vec3(anyCoordinate);
-    spec.max = scatter.at("max").vec3(anyCoordinate);
+    spec.min = scatter.at("min").vec3(range::coordinate);
+    spec.max = scatter.at("max").vec3(range::coordinate);
     for (int k = 0; k < 3; ++k)
     {
       if (spec.max[k] < spec.min[k])
@@ -314,7 +273,7 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
     }
     if (scatter.has("scale"))
     {
-      spec.scale = scatter.at("scale").number(positiveScale);
+      spec.scale = scatter.at("scale").number(range::scale);
     }
     if (scatter.has("random_yaw"))
     {
@@ -322,7 +281,7 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
     }
     if (scatter.has("min_distance"))
     {
-      spec.minDistance = scatter.at("min_distance").number({ 0, huge });
+      spec.minDistance = scatter.at("min_distance").number(range::distance);
     }
     scene.scatters.push_back(spec);
     return;
@@ -332,11 +291,11 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
   object.model = node.at("model").modelPath(folder);
   if (node.has("position"))
   {
-    object.position = node.at("position").vec3(anyCoordinate);
+    object.position = node.at("position").vec3(range::coordinate);
   }
   if (node.has("rotation"))
   {
-    object.rotation = node.at("rotation").vec3({ -36000, 36000 });
+    object.rotation = node.at("rotation").vec3(range::rotation);
   }
   object.scale = readScale(node);
   scene.objects.push_back(object);
@@ -347,11 +306,11 @@ void readCamera(const Checked& node, CameraSpec& camera)
   node.onlyKeys({ "position", "focal_point", "view_up", "view_angle" });
   if (node.has("position"))
   {
-    camera.position = node.at("position").vec3(anyCoordinate);
+    camera.position = node.at("position").vec3(range::coordinate);
   }
   if (node.has("focal_point"))
   {
-    camera.focalPoint = node.at("focal_point").vec3(anyCoordinate);
+    camera.focalPoint = node.at("focal_point").vec3(range::coordinate);
   }
   if (node.has("view_up"))
   {
@@ -359,35 +318,20 @@ void readCamera(const Checked& node, CameraSpec& camera)
   }
   if (node.has("view_angle"))
   {
-    camera.viewAngle = node.at("view_angle").number(viewAngle);
+    camera.viewAngle = node.at("view_angle").number(range::viewAngle);
   }
-  if (camera.position && camera.focalPoint && *camera.position == *camera.focalPoint)
+  if (camera.position && camera.focalPoint)
   {
-    node.at("focal_point").fail("the camera cannot look at its own position");
-  }
-  if (camera.position && camera.focalPoint && camera.viewUp)
-  {
-    const Vec3& p = *camera.position;
-    const Vec3& f = *camera.focalPoint;
-    const Vec3& u = *camera.viewUp;
-    const Vec3 d{ f[0] - p[0], f[1] - p[1], f[2] - p[2] };
-    const Vec3 side{ d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0] };
-    const double length = std::sqrt(side[0] * side[0] + side[1] * side[1] + side[2] * side[2]);
-    const double scale =
-      std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    if (length <= 1e-9 * scale)
+    if (std::string why = lookProblem(*camera.position, *camera.focalPoint); !why.empty())
     {
-      node.at("view_up").fail("it lies along the line of sight");
+      node.at("focal_point").fail(why);
+    }
+    if (std::string why = camera.viewUp ? viewUpProblem(*camera.position, *camera.focalPoint, *camera.viewUp) : "";
+        !why.empty())
+    {
+      node.at("view_up").fail(why);
     }
   }
-}
-
-// nlohmann says "parse error at line 3, column 5: syntax error ..."; keep line and reason.
-std::string syntaxError(const json::parse_error& error)
-{
-  std::string what = error.what();
-  const size_t at = what.find(" at line ");
-  return at == std::string::npos ? what : what.substr(at + 4);
 }
 }
 
@@ -405,18 +349,9 @@ Scene loadScene(const std::string& path)
 {
   if (std::string why = fileProblem(path); !why.empty())
   {
-    throw SceneError(why);
+    throw Error(exitcode::badInput, why);
   }
-  std::ifstream in(path, std::ios::binary);
-  json document;
-  try
-  {
-    document = json::parse(in);
-  }
-  catch (const json::parse_error& e)
-  {
-    throw SceneError(path + ": " + syntaxError(e));
-  }
+  const json document = readJsonFile(path);
   const Checked root(document, "", path);
   root.onlyKeys({ "version", "description", "camera", "background", "shading", "lights", "objects" });
   if (root.has("version") && root.at("version").integer(0, 1000) != 1)
@@ -434,11 +369,11 @@ Scene loadScene(const std::string& path)
   }
   if (root.has("background"))
   {
-    scene.background = root.at("background").vec3(unitColor);
+    scene.background = root.at("background").vec3(range::unitColour);
   }
   if (root.has("shading"))
   {
-    scene.shading = root.at("shading").oneOf({ "blinn-phong", "phong" });
+    scene.shading = parseShadingModel(root.at("shading").oneOf({ "blinn-phong", "phong" }));
   }
   if (root.has("lights"))
   {
@@ -491,7 +426,7 @@ Scene sceneFromFiles(const std::vector<std::string>& files)
     {
       if (std::string why = fileProblem(file); !why.empty())
       {
-        throw SceneError(why);
+        throw Error(exitcode::badInput, why);
       }
       ObjectSpec object;
       object.model = file;
@@ -500,7 +435,7 @@ Scene sceneFromFiles(const std::vector<std::string>& files)
     }
     if (extension != ".json")
     {
-      throw SceneError(file + ": not an .obj model or a .json scene");
+      throw Error(exitcode::badInput, file + ": not an .obj model or a .json scene");
     }
     const Scene more = loadScene(file);
     scene.objects.insert(scene.objects.end(), more.objects.begin(), more.objects.end());
@@ -519,155 +454,5 @@ void overlaySettings(Scene& scene, const Scene& given)
   replaceIfGiven(scene.background, given.background);
   replaceIfGiven(scene.shading, given.shading);
   replaceIfGiven(scene.lights, given.lights);
-}
-
-std::optional<std::vector<double>> parseNumbers(const std::string& text, size_t count)
-{
-  std::vector<double> numbers;
-  std::istringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-  {
-    size_t used = 0;
-    try
-    {
-      numbers.push_back(std::stod(item, &used));
-    }
-    catch (const std::exception&)
-    {
-      return std::nullopt;
-    }
-    if (used != item.size() || !std::isfinite(numbers.back()))
-    {
-      return std::nullopt;
-    }
-  }
-  if (numbers.size() != count || (!text.empty() && text.back() == ','))
-  {
-    return std::nullopt;
-  }
-  return numbers;
-}
-
-LightParameters parseLightOption(const std::string& text)
-{
-  const auto fail = [&text](const std::string& what) { throw SceneError("--light '" + text + "': " + what); };
-  std::vector<std::string> parts;
-  std::istringstream in(text);
-  for (std::string part; std::getline(in, part, ':');)
-  {
-    parts.push_back(part);
-  }
-  if (parts.size() < 2)
-  {
-    fail("expected dir:DX,DY,DZ or point:X,Y,Z, then :key=value options");
-  }
-  LightParameters light;
-  if (parts[0] == "point")
-  {
-    light.type = LightParameters::Type::Point;
-  }
-  else if (parts[0] != "dir")
-  {
-    fail("unknown light type '" + parts[0] + "' (expected dir or point)");
-  }
-  const auto vec3 = [&](const std::string& value, const std::string& what)
-  {
-    auto numbers = parseNumbers(value, 3);
-    if (!numbers)
-    {
-      fail(what + ": expected three numbers X,Y,Z, got '" + value + "'");
-    }
-    return Vec3{ (*numbers)[0], (*numbers)[1], (*numbers)[2] };
-  };
-  const auto scalar = [&](const std::string& value, const std::string& what, Bounds bounds)
-  {
-    auto number = parseNumbers(value, 1);
-    if (!number)
-    {
-      fail(what + ": expected a number, got '" + value + "'");
-    }
-    if (!inside((*number)[0], bounds))
-    {
-      fail(what + ": " + outOfRange((*number)[0], bounds));
-    }
-    return (*number)[0];
-  };
-  if (light.type == LightParameters::Type::Point)
-  {
-    light.position = vec3(parts[1], "position");
-  }
-  else
-  {
-    light.direction = vec3(parts[1], "direction");
-    if (isZero(light.direction))
-    {
-      fail("direction: a direction cannot be zero");
-    }
-  }
-  bool attenuationGiven = false;
-  for (size_t i = 2; i < parts.size(); ++i)
-  {
-    const size_t equals = parts[i].find('=');
-    const std::string key = parts[i].substr(0, equals);
-    const std::string value = equals == std::string::npos ? "" : parts[i].substr(equals + 1);
-    if (equals == std::string::npos)
-    {
-      fail("expected key=value, got '" + parts[i] + "'");
-    }
-    if (key == "color")
-    {
-      light.colour = vec3(value, "color");
-      for (double c : light.colour)
-      {
-        if (!inside(c, colorComponent))
-        {
-          fail("color: " + outOfRange(c, colorComponent));
-        }
-      }
-    }
-    else if (key == "ambient")
-    {
-      light.ambient = scalar(value, "ambient", strength);
-    }
-    else if (key == "specular")
-    {
-      light.specular = scalar(value, "specular", strength);
-    }
-    else if (light.type == LightParameters::Type::Point && (key == "range" || key == "att"))
-    {
-      if (attenuationGiven)
-      {
-        fail("give range or att, once");
-      }
-      attenuationGiven = true;
-      if (key == "range")
-      {
-        light.range = scalar(value, "range", lightRange);
-      }
-      else
-      {
-        const Vec3 k = vec3(value, "att");
-        for (double c : k)
-        {
-          if (!inside(c, coefficient))
-          {
-            fail("att: " + outOfRange(c, coefficient));
-          }
-        }
-        light.attenuation = { k[0], k[1], k[2] };
-        if (std::string why = checkAttenuation(light.attenuation); !why.empty())
-        {
-          fail("att: " + why);
-        }
-      }
-    }
-    else
-    {
-      fail("unknown key '" + key + "' for a " + (light.type == LightParameters::Type::Point ? "point" : "directional") +
-        " light");
-    }
-  }
-  return light;
 }
 }

@@ -4,21 +4,14 @@
 #define LabScene_h
 
 #include "LabLightParameters.h"
+#include "LabShadingModel.h"
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace lablight
 {
-/// A bad scene file or option, with its one-line message ("lab8.json: lights[1].rnage:
-/// unknown key").
-struct SceneError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
-
 struct ObjectSpec
 {
   std::string model; // resolved path
@@ -51,7 +44,7 @@ struct Scene
 {
   CameraSpec camera; // a camera left out is reset to fit the scene
   std::optional<Vec3> background;
-  std::optional<std::string> shading;
+  std::optional<ShadingModel> shading;
   std::optional<std::vector<LightParameters>> lights; // none given: the default light rig
   std::vector<ObjectSpec> objects;
   std::vector<ScatterSpec> scatters;
@@ -60,7 +53,8 @@ struct Scene
 /// Why the file cannot be read ("path: no such file", ...), or empty when it can.
 std::string fileProblem(const std::string& path);
 
-/// Reads and checks a scene file; throws SceneError naming the file and the key path.
+/// Reads and checks a scene file; throws Error (bad input, LabError.h) naming the file and
+/// the key path ("lab8.json: lights[1].rnage: unknown key").
 Scene loadScene(const std::string& path);
 
 /// The scene of lablight's FILE arguments: .json scenes and .obj models, in order. Objects
@@ -69,13 +63,6 @@ Scene sceneFromFiles(const std::vector<std::string>& files);
 
 /// Replaces the scene's camera parts, background, shading and lights by those given.
 void overlaySettings(Scene& scene, const Scene& given);
-
-/// Parses one --light value: dir:DX,DY,DZ[:color=R,G,B][:ambient=A][:specular=S] or
-/// point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=...][:ambient=...][:specular=...].
-LightParameters parseLightOption(const std::string& text);
-
-/// "X,Y,Z" (or any count of numbers); nothing when the text is not exactly that.
-std::optional<std::vector<double>> parseNumbers(const std::string& text, size_t count);
 }
 
 #endif

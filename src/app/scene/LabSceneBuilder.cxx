@@ -1,9 +1,8 @@
 #include "LabSceneBuilder.h"
 
-#include "LabAttenuation.h"
 #include "LabLights.h"
 #include "LabShading.h"
-#include "vtkLabOBJImporter.h"
+#include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -61,11 +60,7 @@ public:
     auto found = this->Imported.find(path);
     if (found == this->Imported.end())
     {
-      std::vector<vtkSmartPointer<vtkActor>> actors;
-      if (std::string why = importActors(path, this->Renderer, this->Log, actors); !why.empty())
-      {
-        throw SceneError(why);
-      }
+      const std::vector<vtkSmartPointer<vtkActor>> actors = importActors(path, this->Renderer, this->Log);
       for (vtkActor* actor : actors)
       {
         actor->SetUserMatrix(matrix);
@@ -242,7 +237,7 @@ std::vector<LightParameters> defaultLightRig()
   return { key, fill };
 }
 
-BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress)
+BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress, bool maps)
 {
   size_t total = scene.objects.size();
   for (const ScatterSpec& spec : scene.scatters)
@@ -276,8 +271,10 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
     const bool placed = spec.isPoint() && !spec.followCamera;
     built.markers.push_back(placed ? marker(spec, 0.004 * built.size) : nullptr);
   }
-  const auto model = parseShadingModel(scene.shading.value_or("blinn-phong"));
-  applyLabShading(renderer, *model);
+  built.model = scene.shading.value_or(ShadingModel::BlinnPhong);
+  built.maps = maps;
+  applyLabShading(renderer, built.model);
+  forEachLabMapper(renderer, [maps](vtkLabPolyDataMapper* mapper) { mapper->SetUseMaps(maps); });
   for (vtkActor* markerActor : built.markers)
   {
     if (markerActor)

@@ -3,8 +3,9 @@
 #ifndef LabSceneBuilder_h
 #define LabSceneBuilder_h
 
-#include "LabRender.h"
+#include "LabModels.h"
 #include "LabScene.h"
+#include "LabShadingModel.h"
 
 #include <vtkSmartPointer.h>
 
@@ -23,14 +24,18 @@ struct BuiltScene
   std::vector<vtkSmartPointer<vtkLight>> lights;  // as built, in the same order
   std::vector<vtkSmartPointer<vtkActor>> markers; // per light: its marker, or null
   double size = 1;                                // the diagonal of the objects' bounds
+  ShadingModel model = ShadingModel::BlinnPhong;  // the lab shading's model
+  bool maps = true;                               // whether diffuse and specular maps apply
 };
 
 /// How far the scene has loaded: models placed out of all to place.
 using Progress = std::function<void(size_t placed, size_t total)>;
 
-/// Fills the renderer and returns what interaction needs; throws SceneError when a model
-/// cannot be imported. Copies of one model share its geometry and materials.
-BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress = {});
+/// Fills the renderer, drawn with the lab's shading (its maps off where `maps` is false), and
+/// returns what interaction needs; throws Error when a model cannot be imported. Copies of
+/// one model share its geometry and materials.
+BuiltScene buildScene(
+  const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress = {}, bool maps = true);
 
 /// Points the camera as the scene says; the parts left out come from a reset to fit.
 void placeCamera(const CameraSpec& camera, vtkRenderer* renderer);

@@ -2,11 +2,11 @@
 
 #include "LabAttenuation.h"
 #include "LabRender.h"
+#include "LabShading.h"
 #include "LabSnapshot.h"
 #include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
-#include <vtkActorCollection.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkPNGWriter.h>
@@ -23,21 +23,6 @@ namespace lablight
 {
 namespace
 {
-template <class Change>
-void forEachLabMapper(vtkRenderer* renderer, Change change)
-{
-  vtkActorCollection* actors = renderer->GetActors();
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
-  while (vtkActor* actor = actors->GetNextActor(it))
-  {
-    if (auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
-    {
-      change(mapper);
-    }
-  }
-}
-
 // The Ogre3D row a light's coefficients are, or -1.
 int rowOf(const vtkLight* light)
 {
@@ -68,19 +53,18 @@ void styleText(vtkTextActor* text, int corner)
 }
 }
 
-LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera, ShadingModel model, bool maps)
+LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera)
   : Renderer(renderer)
   , Scene(std::move(scene))
   , Camera(std::move(camera))
-  , Model(model)
-  , Maps(true)
+  , Model(this->Scene.model)
+  , Maps(this->Scene.maps)
 {
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
     this->Rows.push_back(this->Scene.specs[i].isPoint() ? rowOf(this->Scene.lights[i]) : -1);
   }
   this->selectNextPointLight();
-  this->setMaps(maps);
 }
 
 void LabViewer::setShading(ShadingModel model)

@@ -18,7 +18,8 @@ namespace lablight
 class LabViewer
 {
 public:
-  LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera, ShadingModel model, bool maps);
+  /// Starts from the model and maps the scene was built with.
+  LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera);
 
   ShadingModel shading() const { return this->Model; }
   void setShading(ShadingModel model);
