@@ -38,8 +38,14 @@ void vtkLabOutputWindow::Install(bool verbose)
 {
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // its coloured lines repeat ours
   vtkNew<vtkLabOutputWindow> window;
-  window->Verbose = verbose;
+  window->SetVerbose(verbose);
   vtkOutputWindow::SetInstance(window);
+}
+
+void vtkLabOutputWindow::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Verbose: " << (this->Verbose ? "On" : "Off") << "\n";
 }
 
 void vtkLabOutputWindow::DisplayText(const char* text)

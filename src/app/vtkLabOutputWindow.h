@@ -14,6 +14,12 @@ public:
   /// Makes this the output window of the process, and silences VTK's logger on stderr.
   static void Install(bool verbose);
 
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Whether warnings and other text are shown, and errors whole (--verbose).
+  vtkSetMacro(Verbose, bool);
+  vtkGetMacro(Verbose, bool);
+
   void DisplayText(const char* text) override;
 
 protected:

@@ -13,6 +13,14 @@
 
 vtkStandardNewMacro(vtkLabEGLRenderWindow);
 
+void vtkLabEGLRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Display: " << this->Display << "\n";
+  os << indent << "Surface: " << this->Surface << "\n";
+  os << indent << "Context: " << this->Context << "\n";
+}
+
 namespace
 {
 std::string eglError(const char* call)

@@ -11,6 +11,7 @@ class LABLIGHTCONTEXT_EXPORT vtkLabEGLRenderWindow : public vtkLabHeadlessRender
 public:
   static vtkLabEGLRenderWindow* New();
   vtkTypeMacro(vtkLabEGLRenderWindow, vtkLabHeadlessRenderWindow);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
 
 protected:
   vtkLabEGLRenderWindow() = default;

@@ -11,6 +11,13 @@
 
 vtkStandardNewMacro(vtkLabOSMesaRenderWindow);
 
+void vtkLabOSMesaRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Context: " << this->Context << "\n";
+  os << indent << "BufferSize: " << this->BufferSize[0] << " " << this->BufferSize[1] << "\n";
+}
+
 namespace
 {
 // OSMesa is not linked (see the header), so its functions are looked up once.

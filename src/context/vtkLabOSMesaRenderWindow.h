@@ -14,6 +14,7 @@ class LABLIGHTCONTEXT_EXPORT vtkLabOSMesaRenderWindow : public vtkLabHeadlessRen
 public:
   static vtkLabOSMesaRenderWindow* New();
   vtkTypeMacro(vtkLabOSMesaRenderWindow, vtkLabHeadlessRenderWindow);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
 
 protected:
   vtkLabOSMesaRenderWindow() = default;

@@ -55,20 +55,7 @@ private:
   {
     auto* input = vtkPolyData::SafeDownCast(this->Actor->GetMapper()->GetInputDataObject(0, 0));
     vtkDataArray* tcoords = input ? input->GetPointData()->GetTCoords() : nullptr;
-    if (!tcoords || tcoords->GetNumberOfComponents() != 2)
-    {
-      return {};
-    }
-    std::vector<std::string> samplers;
-    for (const auto& texture : this->Actor->GetProperty()->GetAllTextures())
-    {
-      samplers.push_back(texture.first);
-    }
-    if (this->Actor->GetTexture())
-    {
-      samplers.push_back("actortexture");
-    }
-    return lablight::labMapsOf(samplers);
+    return lablight::labMapsOf(this->Actor, tcoords ? tcoords->GetNumberOfComponents() : 0);
   }
 
   void Replace()

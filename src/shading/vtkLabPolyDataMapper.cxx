@@ -60,15 +60,6 @@ void vtkLabPolyDataMapper::SetShadingModel(lablight::ShadingModel model)
   }
 }
 
-void vtkLabPolyDataMapper::SetUseMaps(bool use)
-{
-  if (use != this->UseMaps)
-  {
-    this->UseMaps = use;
-    this->Modified(); // rebuilds the shaders
-  }
-}
-
 bool vtkLabPolyDataMapper::LabShades(vtkOpenGLHelper& cellBO, vtkActor* actor)
 {
   return actor->GetProperty()->GetLighting() && !this->DrawingVertices &&
@@ -103,27 +94,17 @@ bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkR
 
 lablight::LabMaps vtkLabPolyDataMapper::MapsOf(vtkActor* actor)
 {
-  lablight::LabMaps maps;
   if (!this->UseMaps)
   {
-    return maps;
-  }
-  std::vector<std::string> samplers;
-  for (const auto& texture : this->GetTextures(actor))
-  {
-    samplers.push_back(texture.second);
-  }
-  maps = lablight::labMapsOf(samplers);
-  const bool haveMaps = !maps.diffuse.empty() || !maps.specular.empty();
-  if (haveMaps && this->VBOs->GetNumberOfComponents("tcoord") != 2)
-  {
-    if (!this->Internals->WarnedMapsWithoutTCoords)
-    {
-      vtkWarningMacro(<< "lab shading: the geometry has no 2D texture coordinates; its "
-                         "diffuse and specular maps are ignored");
-      this->Internals->WarnedMapsWithoutTCoords = true;
-    }
     return {};
+  }
+  bool ignored = false;
+  const lablight::LabMaps maps = lablight::labMapsOf(actor, this->VBOs->GetNumberOfComponents("tcoord"), &ignored);
+  if (ignored && !this->Internals->WarnedMapsWithoutTCoords)
+  {
+    vtkWarningMacro(<< "lab shading: the geometry has no 2D texture coordinates; its "
+                       "diffuse and specular maps are ignored");
+    this->Internals->WarnedMapsWithoutTCoords = true;
   }
   return maps;
 }

@@ -34,9 +34,11 @@ public:
   void SetShadingModel(lablight::ShadingModel model);
   lablight::ShadingModel GetShadingModel() const { return this->ShadingModel; }
 
-  /// Whether the diffuse and specular maps apply (on by default); off, every texel is 1.
-  void SetUseMaps(bool use);
-  bool GetUseMaps() const { return this->UseMaps; }
+  /// Whether the diffuse and specular maps apply (on by default); off, every texel is 1. A
+  /// change rebuilds the shaders.
+  vtkSetMacro(UseMaps, bool);
+  vtkGetMacro(UseMaps, bool);
+  vtkBooleanMacro(UseMaps, bool);
 
 protected:
   vtkLabPolyDataMapper();

@@ -6,6 +6,11 @@
 
 vtkStandardNewMacro(vtkLabShading);
 
+void vtkLabShading::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent); // only static functions: no settings of its own
+}
+
 namespace
 {
 lablight::ShadingModel modelOf(int model)

@@ -15,6 +15,7 @@ class LABLIGHTSHADING_EXPORT vtkLabShading : public vtkObject
 public:
   static vtkLabShading* New();
   vtkTypeMacro(vtkLabShading, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Model
   {

@@ -10,8 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <limits>
-#include <sstream>
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;

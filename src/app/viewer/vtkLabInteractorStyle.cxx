@@ -10,6 +10,13 @@
 
 vtkStandardNewMacro(vtkLabInteractorStyle);
 
+void vtkLabInteractorStyle::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Viewer: " << static_cast<const void*>(this->Viewer) << "\n";
+  os << indent << "Messages: " << (this->Messages ? "given" : "stderr") << "\n";
+}
+
 namespace
 {
 std::string keyOf(vtkRenderWindowInteractor* interactor)

@@ -18,6 +18,7 @@ class vtkLabInteractorStyle : public vtkInteractorStyleTrackballCamera
 public:
   static vtkLabInteractorStyle* New();
   vtkTypeMacro(vtkLabInteractorStyle, vtkInteractorStyleTrackballCamera);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void SetViewer(lablight::LabViewer* viewer) { this->Viewer = viewer; }
   /// Where the saved screenshots are announced (stderr by default).

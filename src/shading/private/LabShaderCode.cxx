@@ -4,6 +4,9 @@
 #include "LabLightingImpl.h"
 #include "LabLights.h"
 
+#include <vtkActor.h>
+#include <vtkProperty.h>
+
 #include <algorithm>
 
 namespace lablight
@@ -33,6 +36,26 @@ LabMaps labMapsOf(const std::vector<std::string>& samplers)
   maps.diffuse = has("diffuseTexture") ? "diffuseTexture" : has("actortexture") ? "actortexture" : "";
   maps.specular = has("specularTexture") ? "specularTexture" : "";
   return maps;
+}
+
+LabMaps labMapsOf(vtkActor* actor, int textureCoordinateComponents, bool* ignored)
+{
+  std::vector<std::string> samplers;
+  if (actor->GetTexture())
+  {
+    samplers.push_back("actortexture"); // the name VTK's mapper gives the actor's texture
+  }
+  for (const auto& texture : actor->GetProperty()->GetAllTextures())
+  {
+    samplers.push_back(texture.first);
+  }
+  const LabMaps maps = labMapsOf(samplers);
+  const bool dropped = textureCoordinateComponents != 2 && (!maps.diffuse.empty() || !maps.specular.empty());
+  if (ignored)
+  {
+    *ignored = dropped;
+  }
+  return dropped ? LabMaps{} : maps;
 }
 
 std::string lightingImplementation()
