@@ -34,9 +34,10 @@ protected:
     this->window->SetSize(320, 180);
     this->window->AddRenderer(this->renderer);
     const lablight::Scene scene = lablight::loadScene(labtest::sourcePath("data/scenes/lab8.json"));
-    this->built = lablight::buildScene(scene, this->renderer, { false, false });
-    this->viewer =
-      std::make_unique<lablight::LabViewer>(this->renderer, this->built, scene.camera, ShadingModel::BlinnPhong, true);
+    this->built = lablight::buildScene(scene, this->renderer, lablight::quietImport());
+    this->viewer = std::make_unique<lablight::LabViewer>(this->renderer, this->built, scene.camera);
+    ASSERT_EQ(this->viewer->shading(), ShadingModel::BlinnPhong) << "the scene's model, by default";
+    ASSERT_TRUE(this->viewer->maps());
     this->viewer->showOverlays();
     this->style->SetViewer(this->viewer.get());
     this->style->SetMessages(&this->messages);

@@ -2,11 +2,11 @@
 
 #include "LabAttenuation.h"
 #include "LabRender.h"
+#include "LabShading.h"
 #include "LabSnapshot.h"
 #include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
-#include <vtkActorCollection.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkPNGWriter.h>
@@ -23,26 +23,6 @@ namespace lablight
 {
 namespace
 {
-template <class Change>
-void forEachLabMapper(vtkRenderer* renderer, Change change)
-{
-  vtkActorCollection* actors = renderer->GetActors();
-  vtkCollectionSimpleIterator it;
-  actors->InitTraversal(it);
-  while (vtkActor* actor = actors->GetNextActor(it))
-  {
-    if (auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
-    {
-      change(mapper);
-    }
-  }
-}
-
-bool isPointLight(const LightSpec& spec)
-{
-  return spec.type == LightSpec::Type::Point;
-}
-
 // The Ogre3D row a light's coefficients are, or -1.
 int rowOf(const vtkLight* light)
 {
@@ -73,19 +53,18 @@ void styleText(vtkTextActor* text, int corner)
 }
 }
 
-LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera, ShadingModel model, bool maps)
+LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera)
   : Renderer(renderer)
   , Scene(std::move(scene))
   , Camera(std::move(camera))
-  , Model(model)
-  , Maps(true)
+  , Model(this->Scene.model)
+  , Maps(this->Scene.maps)
 {
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
-    this->Rows.push_back(isPointLight(this->Scene.specs[i]) ? rowOf(this->Scene.lights[i]) : -1);
+    this->Rows.push_back(this->Scene.specs[i].isPoint() ? rowOf(this->Scene.lights[i]) : -1);
   }
   this->selectNextPointLight();
-  this->setMaps(maps);
 }
 
 void LabViewer::setShading(ShadingModel model)
@@ -128,7 +107,7 @@ void LabViewer::selectNextPointLight()
   for (int step = 1; step <= count; ++step)
   {
     const int candidate = (this->Selected + step + count) % count;
-    if (isPointLight(this->Scene.specs[candidate]))
+    if (this->Scene.specs[candidate].isPoint())
     {
       this->Selected = candidate;
       break;
@@ -214,12 +193,12 @@ std::string LabViewer::legend() const
   text << shadingModelName(this->Model) << ", maps " << (this->Maps ? "on" : "off");
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
-    const LightSpec& spec = this->Scene.specs[i];
+    const LightParameters& spec = this->Scene.specs[i];
     text << "\n"
          << (static_cast<int>(i) == this->Selected ? '>' : ' ') << (i + 1) << ' '
-         << (isPointLight(spec) ? "point" : "directional") << (spec.followCamera ? " (camera)" : "")
+         << (spec.isPoint() ? "point" : "directional") << (spec.followCamera ? " (camera)" : "")
          << (this->lightOn(i) ? "" : " off");
-    if (isPointLight(spec))
+    if (spec.isPoint())
     {
       const int row = this->Rows[i];
       if (row >= 0)
