@@ -44,13 +44,23 @@ void expectSphere(const labtest::Image& image)
   // Red on blue differs little in luminance; a blank image has a deviation of 0.
   EXPECT_GT(labtest::luminanceDeviation(image), 3.0) << "the image is blank";
 }
+
+// A window of the backend under test showing the sphere scene; null when it cannot start.
+vtkSmartPointer<vtkRenderWindow> sphereWindow(int width, int height)
+{
+  auto window = labtest::startWindow(width, height);
+  if (window)
+  {
+    window->AddRenderer(sphereScene());
+  }
+  return window;
+}
 }
 
 TEST(RenderWindow, DrawsASphereAtTheRequestedSize)
 {
-  auto window = labtest::startWindow(320, 240);
+  auto window = sphereWindow(320, 240);
   ASSERT_TRUE(window);
-  window->AddRenderer(sphereScene());
   labtest::Image image = labtest::grab(window);
   ASSERT_EQ(image.width, 320);
   ASSERT_EQ(image.height, 240);
@@ -59,9 +69,8 @@ TEST(RenderWindow, DrawsASphereAtTheRequestedSize)
 
 TEST(RenderWindow, FollowsAResize)
 {
-  auto window = labtest::startWindow(200, 100);
+  auto window = sphereWindow(200, 100);
   ASSERT_TRUE(window);
-  window->AddRenderer(sphereScene());
   labtest::Image first = labtest::grab(window);
   window->SetSize(300, 280);
   labtest::Image second = labtest::grab(window);
@@ -75,14 +84,12 @@ TEST(RenderWindow, FollowsAResize)
 TEST(RenderWindow, RendersAgainAfterAnotherWindowClosed)
 {
   {
-    auto first = labtest::startWindow(64, 64);
+    auto first = sphereWindow(64, 64);
     ASSERT_TRUE(first);
-    first->AddRenderer(sphereScene());
     labtest::grab(first);
   }
-  auto window = labtest::startWindow(128, 128);
+  auto window = sphereWindow(128, 128);
   ASSERT_TRUE(window);
-  window->AddRenderer(sphereScene());
   expectSphere(labtest::grab(window));
 }
 
@@ -94,9 +101,8 @@ TEST(RenderWindow, EGLWorksBesideX)
   {
     return; // only the x run has both; the egl run covers EGL alone
   }
-  auto x = labtest::startWindow(160, 120);
+  auto x = sphereWindow(160, 120);
   ASSERT_TRUE(x);
-  x->AddRenderer(sphereScene());
   labtest::Image fromX = labtest::grab(x);
   lablight::RenderWindowStart egl = lablight::startRenderWindow(lablight::Backend::EGL, false);
   ASSERT_TRUE(egl.window) << egl.error;
