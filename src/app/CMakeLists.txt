@@ -2,9 +2,14 @@
 # cli/ (the command line), scene/ (scene files and building them in VTK), output/ (PNG
 # files and baselines), viewer/ (the window and its keys).
 add_library(LabLightApp STATIC
+  LabValueRanges.cxx
+  cli/LabLightOption.cxx
+  cli/LabNumbers.cxx
   cli/LabOptions.cxx
   output/LabReference.cxx
   output/LabRender.cxx
+  scene/LabJsonFile.cxx
+  scene/LabModels.cxx
   scene/LabScene.cxx
   scene/LabSceneBuilder.cxx
   viewer/LabViewer.cxx
@@ -13,6 +18,8 @@ add_library(LabLightApp STATIC
 target_include_directories(LabLightApp PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/scene
   ${CMAKE_CURRENT_SOURCE_DIR}/output ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+# Baselines are read with the import module's safe PNG decoder (LabImageFile.h).
+target_include_directories(LabLightApp PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)
 target_link_libraries(LabLightApp
   PUBLIC LabLight::Import LabLight::Shading LabLight::Context ${VTK_LIBRARIES}
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,6 +1,5 @@
 #include "vtkLabEGLRenderWindow.h"
 
-#include "LabGlewWithoutGlx.h"
 
 #include <vtkObjectFactory.h>
 
@@ -12,6 +11,14 @@
 #include <cstring>
 
 vtkStandardNewMacro(vtkLabEGLRenderWindow);
+
+void vtkLabEGLRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Display: " << this->Display << "\n";
+  os << indent << "Surface: " << this->Surface << "\n";
+  os << indent << "Context: " << this->Context << "\n";
+}
 
 namespace
 {
@@ -67,10 +74,6 @@ vtkLabEGLRenderWindow::~vtkLabEGLRenderWindow()
 
 bool vtkLabEGLRenderWindow::CreateContext(std::string& why)
 {
-  if (!lablight::glewWithoutGlxActive(why))
-  {
-    return false;
-  }
   EGLDisplay display = openDisplay();
   if (display == EGL_NO_DISPLAY)
   {

@@ -1,6 +1,5 @@
 #include "vtkLabOSMesaRenderWindow.h"
 
-#include "LabGlewWithoutGlx.h"
 #include "LabOSMesa.h"
 
 #include <vtkObjectFactory.h>
@@ -10,6 +9,13 @@
 #include <dlfcn.h>
 
 vtkStandardNewMacro(vtkLabOSMesaRenderWindow);
+
+void vtkLabOSMesaRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Context: " << this->Context << "\n";
+  os << indent << "BufferSize: " << this->BufferSize[0] << " " << this->BufferSize[1] << "\n";
+}
 
 namespace
 {
@@ -45,10 +51,6 @@ vtkLabOSMesaRenderWindow::~vtkLabOSMesaRenderWindow()
 
 bool vtkLabOSMesaRenderWindow::CreateContext(std::string& why)
 {
-  if (!lablight::glewWithoutGlxActive(why))
-  {
-    return false;
-  }
   if (!lablight::osmesaPreloaded() || !osmesa().complete())
   {
     why = std::string(lablight::osmesaLibrary) +

@@ -1,4 +1,8 @@
 // Scene files and --light options: what they read, and the one line each mistake gets.
+#include "LabError.h"
+#include "LabExitCode.h"
+#include "LabLightOption.h"
+#include "LabNumbers.h"
 #include "LabScene.h"
 
 #include <gtest/gtest.h>
@@ -7,8 +11,7 @@
 #include <fstream>
 
 namespace fs = std::filesystem;
-using lablight::LightSpec;
-using lablight::SceneError;
+using lablight::LightParameters;
 
 namespace
 {
@@ -37,8 +40,9 @@ protected:
     {
       this->load(text);
     }
-    catch (const SceneError& e)
+    catch (const lablight::Error& e)
     {
+      EXPECT_EQ(e.code, lablight::exitcode::badInput) << text;
       return e.what();
     }
     return "";
@@ -73,18 +77,18 @@ TEST_F(SceneFile, ReadsTheDocumentedExample)
   EXPECT_EQ(*scene.camera.position, (lablight::Vec3{ 0, 3, 12 }));
   EXPECT_EQ(*scene.camera.viewAngle, 30);
   EXPECT_EQ(*scene.background, (lablight::Vec3{ 0.05, 0.05, 0.08 }));
-  EXPECT_EQ(*scene.shading, "blinn-phong");
+  EXPECT_EQ(*scene.shading, lablight::ShadingModel::BlinnPhong);
   ASSERT_EQ(scene.lights->size(), 3u);
-  const LightSpec& sun = (*scene.lights)[0];
-  EXPECT_EQ(sun.type, LightSpec::Type::Directional);
+  const LightParameters& sun = (*scene.lights)[0];
+  EXPECT_EQ(sun.type, LightParameters::Type::Directional);
   EXPECT_EQ(sun.direction, (lablight::Vec3{ -0.2, -1.0, -0.3 }));
-  const LightSpec& lamp = (*scene.lights)[1];
-  EXPECT_EQ(lamp.type, LightSpec::Type::Point);
+  const LightParameters& lamp = (*scene.lights)[1];
+  EXPECT_EQ(lamp.type, LightParameters::Type::Point);
   EXPECT_EQ(*lamp.range, 50);
-  EXPECT_EQ(lamp.color, (lablight::Vec3{ 1, 0.9, 0.8 }));
+  EXPECT_EQ(lamp.colour, (lablight::Vec3{ 1, 0.9, 0.8 }));
   EXPECT_EQ(lamp.ambient, 0.2) << "the contract's default ambient strength";
   EXPECT_EQ(lamp.specular, 0.5) << "the contract's default specular strength";
-  EXPECT_EQ((*scene.lights)[2].attenuation, (lablight::Vec3{ 1.0, 0.09, 0.032 }));
+  EXPECT_EQ((*scene.lights)[2].attenuation, (lablight::Attenuation{ 1.0, 0.09, 0.032 }));
   EXPECT_FALSE((*scene.lights)[2].range);
   ASSERT_EQ(scene.objects.size(), 1u);
   EXPECT_EQ(scene.objects[0].model, (this->folder / "models" / "crate.obj").string());
@@ -175,35 +179,45 @@ TEST_F(SceneFile, SyntaxErrorsNameTheLine)
       "expected '[', '{', or a literal");
 }
 
+TEST_F(SceneFile, NumbersBeyondADoubleNameTheLineAndTheKeyPath)
+{
+  EXPECT_EQ(this->error("{\"objects\": [{\"model\": \"../models/crate.obj\", \"position\": [1e999, 0, 0]}]}"),
+    this->path() + ": line 1, column 64: objects[0].position[0]: 1e999 is out of range");
+  EXPECT_EQ(this->error("{\"lights\": [{}, {\"type\": \"point\", \"position\": [0, -1e400, 0]}]}"),
+    this->path() + ": line 1, column 56: lights[1].position[1]: -1e400 is out of range");
+  EXPECT_EQ(this->error("1e999"), this->path() + ": line 1, column 5: 1e999 is out of range");
+}
+
 TEST_F(SceneFile, MissingFile)
 {
-  EXPECT_THROW(lablight::loadScene((this->folder / "none.json").string()), SceneError);
+  EXPECT_THROW(lablight::loadScene((this->folder / "none.json").string()), lablight::Error);
   try
   {
     lablight::loadScene((this->folder / "none.json").string());
   }
-  catch (const SceneError& e)
+  catch (const lablight::Error& e)
   {
+    EXPECT_EQ(e.code, lablight::exitcode::badInput);
     EXPECT_EQ(std::string(e.what()), (this->folder / "none.json").string() + ": no such file");
   }
 }
 
 TEST(LightOption, ReadsBothKinds)
 {
-  const LightSpec sun = lablight::parseLightOption("dir:-0.2,-1,-0.3:color=1,0.5,0.25:ambient=0.1:specular=0.9");
-  EXPECT_EQ(sun.type, LightSpec::Type::Directional);
+  const LightParameters sun = lablight::parseLightOption("dir:-0.2,-1,-0.3:color=1,0.5,0.25:ambient=0.1:specular=0.9");
+  EXPECT_EQ(sun.type, LightParameters::Type::Directional);
   EXPECT_EQ(sun.direction, (lablight::Vec3{ -0.2, -1, -0.3 }));
-  EXPECT_EQ(sun.color, (lablight::Vec3{ 1, 0.5, 0.25 }));
+  EXPECT_EQ(sun.colour, (lablight::Vec3{ 1, 0.5, 0.25 }));
   EXPECT_EQ(sun.ambient, 0.1);
   EXPECT_EQ(sun.specular, 0.9);
-  const LightSpec lamp = lablight::parseLightOption("point:2,1.5,0:range=32");
-  EXPECT_EQ(lamp.type, LightSpec::Type::Point);
+  const LightParameters lamp = lablight::parseLightOption("point:2,1.5,0:range=32");
+  EXPECT_EQ(lamp.type, LightParameters::Type::Point);
   EXPECT_EQ(lamp.position, (lablight::Vec3{ 2, 1.5, 0 }));
   EXPECT_EQ(*lamp.range, 32);
   EXPECT_EQ(lamp.ambient, 0.2);
-  const LightSpec custom = lablight::parseLightOption("point:0,0,0:att=1,0.09,0.032");
+  const LightParameters custom = lablight::parseLightOption("point:0,0,0:att=1,0.09,0.032");
   EXPECT_FALSE(custom.range);
-  EXPECT_EQ(custom.attenuation, (lablight::Vec3{ 1, 0.09, 0.032 }));
+  EXPECT_EQ(custom.attenuation, (lablight::Attenuation{ 1, 0.09, 0.032 }));
 }
 
 TEST(LightOption, EveryMistakeGetsItsLine)
@@ -229,8 +243,9 @@ TEST(LightOption, EveryMistakeGetsItsLine)
       lablight::parseLightOption(text);
       ADD_FAILURE() << text << " was accepted";
     }
-    catch (const SceneError& e)
+    catch (const lablight::Error& e)
     {
+      EXPECT_EQ(e.code, lablight::exitcode::badUsage) << text;
       EXPECT_EQ(std::string(e.what()), "--light '" + text + "': " + message);
     }
   }

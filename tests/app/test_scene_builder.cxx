@@ -32,7 +32,7 @@ std::unique_ptr<Built> build(const lablight::Scene& scene)
   auto built = std::make_unique<Built>();
   built->window = labtest::startWindow(64, 64);
   built->window->AddRenderer(built->renderer);
-  built->scene = lablight::buildScene(scene, built->renderer, { false, false });
+  built->scene = lablight::buildScene(scene, built->renderer, lablight::quietImport());
   vtkActorCollection* actors = built->renderer->GetActors();
   vtkCollectionSimpleIterator it;
   actors->InitTraversal(it);
@@ -59,12 +59,12 @@ lablight::Scene scattered(unsigned seed, double minDistance)
   spec.minDistance = minDistance;
   scene.scatters.push_back(spec);
   scene.lights.emplace();
-  lablight::LightSpec lamp;
-  lamp.type = lablight::LightSpec::Type::Point;
+  lablight::LightParameters lamp;
+  lamp.type = lablight::LightParameters::Type::Point;
   lamp.position = { 1, 2, 3 };
   lamp.range = 50;
   scene.lights->push_back(lamp);
-  scene.lights->push_back(lablight::LightSpec{});
+  scene.lights->push_back(lablight::LightParameters{});
   return scene;
 }
 }

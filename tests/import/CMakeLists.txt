@@ -19,3 +19,7 @@ add_test(NAME test_obj_pieces COMMAND test_obj_pieces)
 lablight_add_test_program(test_obj_hostile test_obj_hostile.cxx)
 target_link_libraries(test_obj_hostile PRIVATE LabImportSummary)
 add_test(NAME test_obj_hostile COMMAND test_obj_hostile)
+
+lablight_add_test_program(test_map_decoding test_map_decoding.cxx)
+target_link_libraries(test_map_decoding PRIVATE LabImportSummary LabHostileImages)
+add_test(NAME test_map_decoding COMMAND test_map_decoding)

@@ -4,6 +4,10 @@
 
 #include "LabBackend.h"
 #include "LabScene.h"
+#include "LabShadingModel.h"
+#include "vtkLabOBJImporter.h"
+
+#include <cstdint>
 
 #include <optional>
 #include <string>
@@ -18,19 +22,25 @@ struct Options
   int width = 1280;
   int height = 720;
   Backend backend = Backend::Auto;
-  std::optional<std::string> shading; // blinn-phong or phong, over the scene's
+  std::optional<ShadingModel> shading; // over the scene's
   bool noMaps = false;
   std::optional<Vec3> background;
-  std::vector<LightSpec> lights; // given: they replace the scene's
-  CameraSpec camera;             // each part given replaces the scene's
-  std::string reference;         // a baseline PNG to compare the render with
+  std::vector<LightParameters> lights; // given: they replace the scene's
+  CameraSpec camera;                   // each part given replaces the scene's
+  std::string reference;               // a baseline PNG to compare the render with
   double referenceThreshold = 0.001;
+  std::int64_t maxTexturePixels = vtkLabOBJImporter::DefaultMaxTexturePixels; // a larger map is refused
+  std::string textureRoot; // given: maps only from inside this folder
   bool verbose = false;
   bool quiet = false;
 };
 
-/// Parses argv; returns an exit code when the program should stop now (help, version,
-/// bad usage, with the message already printed), or nothing to go on.
+/// The largest image --resolution may ask for (8192x8192): the framebuffers and the
+/// image read back take about 20 bytes a pixel, 1.3 GB at this size.
+constexpr std::int64_t maximumOutputPixels = std::int64_t(8192) * 8192;
+
+/// Parses argv; returns an exit code when the program should stop now (help, version, with
+/// the text already printed), or nothing to go on. Throws Error (bad usage) for a bad option.
 std::optional<int> parseOptions(int argc, char** argv, Options& options);
 }
 

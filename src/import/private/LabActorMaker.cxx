@@ -7,6 +7,8 @@
 #include <vtkProperty.h>
 #include <vtkTexture.h>
 
+#include <utility>
+
 namespace fs = std::filesystem;
 
 namespace lablight::obj
@@ -31,9 +33,10 @@ const MapSlot mapSlots[] = {
 };
 }
 
-ActorMaker::ActorMaker(Diagnostics& diagnostics, const char* texturePath)
+ActorMaker::ActorMaker(Diagnostics& diagnostics, const char* texturePath, MapRules rules)
   : Report(diagnostics)
   , TexturePath(texturePath ? texturePath : "")
+  , Maps(std::move(rules))
 {
 }
 

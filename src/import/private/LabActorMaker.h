@@ -22,8 +22,8 @@ class ActorMaker
 {
 public:
   /// Problems with maps go to `diagnostics`; `texturePath` (may be null) is a second
-  /// place to look for them.
-  ActorMaker(Diagnostics& diagnostics, const char* texturePath);
+  /// place to look for them; `rules` limit which maps are read.
+  ActorMaker(Diagnostics& diagnostics, const char* texturePath, MapRules rules);
 
   vtkSmartPointer<vtkActor> make(vtkPolyData* mesh, const Material& material);
 
