@@ -1,0 +1,77 @@
+// libFuzzer target: the OBJ parser, lablight::obj::parseObj, on the fuzzed bytes as OBJ
+// text, with the invariants its callers rely on checked on what it returns.
+#include "LabObjParse.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace
+{
+using lablight::obj::Diagnostics;
+using lablight::obj::ObjData;
+
+// The parser's entry: the one line to change when its signature does (a piece count is
+// coming; then pass e.g. 1 + text.size() % 4 so that the merge of pieces is fuzzed too).
+ObjData parse(std::string_view text, Diagnostics& diagnostics)
+{
+  return lablight::obj::parseObj(text, diagnostics);
+}
+
+void require(bool holds, const char* what)
+{
+  if (!holds)
+  {
+    std::fprintf(stderr, "fuzz_obj: invariant broken: %s\n", what);
+    std::abort();
+  }
+}
+
+// What LabObjMesh indexes without checking: every index in range, runs and elements in order.
+void check(const ObjData& obj)
+{
+  const std::size_t positions = obj.numberOfPositions();
+  const std::size_t texcoords = obj.texcoords.size() / 2;
+  const std::size_t normals = obj.normals.size() / 3;
+  require(obj.positions.size() % 3 == 0 && obj.texcoords.size() % 2 == 0 && obj.normals.size() % 3 == 0,
+    "array sizes are whole tuples");
+  require(obj.colours.empty() || obj.colours.size() == obj.positions.size(), "one colour per position");
+  require(obj.badPositions.size() <= positions, "bad flags (sized up to the last bad one) within the positions");
+  for (std::size_t i = 0; i < obj.corners.size(); ++i)
+  {
+    const auto& corner = obj.corners[i];
+    require(corner.position >= 0 && static_cast<std::size_t>(corner.position) < positions, "corner position");
+    require(corner.texcoord >= -1 && (corner.texcoord < 0 || static_cast<std::size_t>(corner.texcoord) < texcoords),
+      "corner texcoord");
+    require(
+      corner.normal >= -1 && (corner.normal < 0 || static_cast<std::size_t>(corner.normal) < normals), "corner normal");
+  }
+  require(obj.elementEnd.size() == obj.elementKind.size(), "one kind per element");
+  for (std::size_t i = 0; i < obj.elementEnd.size(); ++i)
+  {
+    require(obj.elementBegin(i) <= obj.elementEnd[i], "elements in order");
+  }
+  require(obj.elementEnd.size() == 0 || obj.elementEnd[obj.elementEnd.size() - 1] == obj.corners.size(),
+    "the last element ends with the corners");
+  for (std::size_t i = 0; i < obj.runs.size(); ++i)
+  {
+    const auto& run = obj.runs[i];
+    require(run.firstElement <= obj.elementEnd.size(), "run inside the elements");
+    require(i == 0 || obj.runs[i - 1].firstElement <= run.firstElement, "runs in order");
+    require(run.material >= 0 && static_cast<std::size_t>(run.material) < obj.materialNames.size(), "run material");
+    require(run.part >= -1 && (run.part < 0 || static_cast<std::size_t>(run.part) < obj.parts.size()), "run part");
+  }
+  require(obj.materialLines.size() == obj.materialNames.size(), "one line per material name");
+}
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  Diagnostics diagnostics;
+  diagnostics.setFile("fuzz.obj");
+  const ObjData obj = parse(std::string_view(reinterpret_cast<const char*>(data), size), diagnostics);
+  if (!diagnostics.failed())
+  {
+    check(obj);
+  }
+  return 0;
+}
