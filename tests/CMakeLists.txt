@@ -27,6 +27,49 @@ function(lablight_add_backend_test target)
     ENVIRONMENT "LABLIGHT_TEST_BACKEND=x" RESOURCE_LOCK xvfb)
 endfunction()
 
+# The sanitizer build (LABLIGHT_SANITIZE): every test gets the sanitizers' options, and
+# each tests/ folder ends with lablight_sanitize_tests(). Leaks of Mesa, llvmpipe and VTK
+# are suppressed (sanitizers/lsan.supp); ours are not. The OSMesa tests preload libOSMesa
+# before the ASan runtime (and lablight's own OSMesa restart puts it first): ASan's check
+# that it comes first is off, which is safe as libOSMesa defines no allocator.
+if(LABLIGHT_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE lablight_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  get_filename_component(LABLIGHT_LIBASAN ${lablight_libasan} REALPATH)
+  set(LABLIGHT_ASAN_OPTIONS verify_asan_link_order=0:abort_on_error=1:detect_leaks=1:check_initialization_order=1)
+  set(LABLIGHT_SANITIZER_ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:abort_on_error=1")
+endif()
+# lablight_sanitize_tests([PRELOAD test...]): the sanitizer options for every test of the
+# calling folder (nothing unless LABLIGHT_SANITIZE). PRELOAD names tests whose first program
+# is not built with ASan (python3, a shell script that builds and runs the embed example):
+# they get the ASan runtime preloaded, and no leak check (python3 and the compilers' own leaks).
+function(lablight_sanitize_tests)
+  if(NOT LABLIGHT_SANITIZE)
+    return()
+  endif()
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "" "PRELOAD")
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test ${tests})
+    get_test_property(${test} ENVIRONMENT environment)
+    if(NOT environment)
+      set(environment "")
+    endif()
+    set(options ${LABLIGHT_ASAN_OPTIONS})
+    if(test IN_LIST arg_PRELOAD)
+      string(REPLACE "detect_leaks=1" "detect_leaks=0" options ${options})
+      if(environment MATCHES "LD_PRELOAD=")
+        string(REPLACE "LD_PRELOAD=" "LD_PRELOAD=${LABLIGHT_LIBASAN}:" environment "${environment}")
+      else()
+        list(APPEND environment "LD_PRELOAD=${LABLIGHT_LIBASAN}")
+      endif()
+    endif()
+    list(APPEND environment "ASAN_OPTIONS=${options}" ${LABLIGHT_SANITIZER_ENVIRONMENT})
+    set_tests_properties(${test} PROPERTIES ENVIRONMENT "${environment}")
+  endforeach()
+endfunction()
+
 add_subdirectory(support)
 add_subdirectory(import)
 add_subdirectory(shading)

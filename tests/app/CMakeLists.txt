@@ -34,3 +34,11 @@ foreach(scene ${lablight_scenes})
     --reference ${PROJECT_SOURCE_DIR}/tests/baselines/scenes/${name}.png)
   set_tests_properties(scene.${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
+
+# Mutated OBJ, MTL, scene, PNG and JPEG files never crash or hang lablight: a fixed smoke set
+# (seed 1) here; the long mode by hand: tests/app/mutation.py build/bin/lablight --seconds 600
+add_test(NAME test_mutation COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation.py
+  $<TARGET_FILE:lablight> --smoke --out ${PROJECT_BINARY_DIR}/tests/out/mutation)
+set_tests_properties(test_mutation PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 900)
+
+lablight_sanitize_tests()

@@ -7,3 +7,5 @@ lablight_add_test_program(test_backends test_backends.cxx)
 add_dependencies(test_backends lablight)
 add_test(NAME test_backends COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:test_backends>)
 set_tests_properties(test_backends PROPERTIES RESOURCE_LOCK xvfb)
+
+lablight_sanitize_tests()

@@ -10,3 +10,5 @@ add_test(NAME test_obj_importer COMMAND test_obj_importer)
 lablight_add_test_program(test_obj_render test_obj_render.cxx)
 target_link_libraries(test_obj_render PRIVATE LabImportSummary)
 lablight_add_backend_test(test_obj_render)
+
+lablight_sanitize_tests()

@@ -15,3 +15,6 @@ endforeach()
 # CMake project, outside this build), and the staged Python module tested.
 add_test(NAME test_embed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_embed.sh ${PROJECT_SOURCE_DIR}
   ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/tests/embed ${Python3_EXECUTABLE} ${LABLIGHT_PYTHON_DESTINATION})
+
+# python3 and the embed example are not built with ASan: they load its runtime first.
+lablight_sanitize_tests(PRELOAD test_python.egl test_python.osmesa test_embed)

@@ -14,3 +14,5 @@ lablight_add_backend_test(test_lab_figures)
 lablight_add_test_program(test_attached_shading test_attached_shading.cxx)
 target_link_libraries(test_attached_shading PRIVATE LabLightingReference)
 lablight_add_backend_test(test_attached_shading)
+
+lablight_sanitize_tests()
