@@ -37,6 +37,9 @@ if(LABLIGHT_SANITIZE)
     OUTPUT_VARIABLE lablight_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
   get_filename_component(LABLIGHT_LIBASAN ${lablight_libasan} REALPATH)
   set(LABLIGHT_ASAN_OPTIONS verify_asan_link_order=0:abort_on_error=1:detect_leaks=1:check_initialization_order=1)
+  # eglTerminate unloads Mesa's swrast_dri.so, whose globals held some of its blocks: LSan then
+  # reports them, named after whatever is mapped there now. Preloaded, it stays (and is named).
+  find_file(LABLIGHT_SWRAST_DRI swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri NO_DEFAULT_PATH)
   set(LABLIGHT_SANITIZER_ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:abort_on_error=1")
@@ -63,6 +66,12 @@ function(lablight_sanitize_tests)
         string(REPLACE "LD_PRELOAD=" "LD_PRELOAD=${LABLIGHT_LIBASAN}:" environment "${environment}")
       else()
         list(APPEND environment "LD_PRELOAD=${LABLIGHT_LIBASAN}")
+      endif()
+    elseif(LABLIGHT_SWRAST_DRI)
+      if(environment MATCHES "LD_PRELOAD=")
+        string(REGEX REPLACE "LD_PRELOAD=([^;]*)" "LD_PRELOAD=\\1:${LABLIGHT_SWRAST_DRI}" environment "${environment}")
+      else()
+        list(APPEND environment "LD_PRELOAD=${LABLIGHT_SWRAST_DRI}")
       endif()
     endif()
     list(APPEND environment "ASAN_OPTIONS=${options}" ${LABLIGHT_SANITIZER_ENVIRONMENT})
