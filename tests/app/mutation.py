@@ -131,8 +131,8 @@ def number_spans(data):
     return spans
 
 
-def hugenum_text(data, rng, kind):
-    huge = rng.choice(HUGE).encode()
+def hugenum_text(data, rng, kind, turn):
+    huge = HUGE[turn % len(HUGE)].encode()  # each number in turn: the smoke cases begin with 1e999
     spans = number_spans(data)
     if kind == "obj" and (not spans or rng.random() < 0.5):  # a new line with the number in it
         template = rng.choice(HUGE_OBJ_LINES)
@@ -214,10 +214,10 @@ def badlength_jpg(data, rng):
     return bytes(data)
 
 
-def mutate(kind, mutation, data, rng):
+def mutate(kind, mutation, data, rng, turn):
     if mutation == "hugenum":
         return hugenum_png(data, rng) if kind == "png" else hugenum_jpg(data, rng) if kind == "jpg" else hugenum_text(
-            data, rng, kind)
+            data, rng, kind, turn)
     return {"bitflip": bitflip, "truncate": truncate, "insert": insert, "badcrc": badcrc_png,
             "badlength": badlength_jpg}[mutation](data, rng)
 
@@ -232,7 +232,7 @@ def run_case(lablight, seed, number, kind, mutation, work, timeout):
     rng = random.Random("%d-%d" % (seed, number))
     files = base_files(kind)
     target = KINDS[kind][0]
-    files[target] = mutate(kind, mutation, files[target], rng)
+    files[target] = mutate(kind, mutation, files[target], rng, number // len(SCHEDULE))
     folder = work / ("case-%d-%d-%s-%s" % (seed, number, kind, mutation))
     folder.mkdir(parents=True)
     for name, data in files.items():
