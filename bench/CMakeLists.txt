@@ -14,7 +14,7 @@ lablight_add_benchmark(bench_obj_import bench_obj_import.cxx)
 # run with DISPLAY unset; it renders on EGL
 lablight_add_benchmark(bench_lab_shading bench_lab_shading.cxx)
 
-# No growth (RSS over 5000 frames of lab8 and 500 imports): env -u DISPLAY build/bin/bench_memory
+# No growth (RSS over 5000 frames and 500 imports): env -u DISPLAY build/bin/bench_memory
 lablight_add_benchmark(bench_memory bench_memory.cxx)
 target_link_libraries(bench_memory PRIVATE LabLightApp)
 target_compile_definitions(bench_memory PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,7 +2,8 @@
 // window) and imports a model IMPORTS times, rendering each import once, printing the
 // resident set size (VmRSS) along the way and how much it grew after the warm-up.
 //   env -u DISPLAY build/bin/bench_memory [FRAMES [IMPORTS [SCENE [MODEL]]]]
-// Defaults: 5000 frames of data/scenes/lab8.json at 320x180, 500 imports of data/models/crate.obj
+// Defaults: 5000 frames of data/scenes/lab-specular-maps.json (three models, both maps; lab8
+// is ten times slower a frame on llvmpipe) at 320x180, 500 imports of data/models/crate.obj
 // (with its diffuse and specular maps). Not a test: read the figures.
 #include "LabBackend.h"
 #include "LabScene.h"
@@ -61,10 +62,9 @@ struct Growth
     {
       baseline = now;
     }
-    std::printf("%s %6ld/%ld  rss %7.1f MiB%s\n", what, done, total, mib(now),
-      done < warmUp ? "  (warming up)" : (std::string("  growth since warm-up ") + std::to_string(now - baseline) +
-                                            " KiB")
-                                            .c_str());
+    const std::string growth =
+      done < warmUp ? "(warming up)" : "growth since warm-up " + std::to_string(now - baseline) + " KiB";
+    std::printf("%s %6ld/%ld  rss %7.1f MiB  %s\n", what, done, total, mib(now), growth.c_str());
     std::fflush(stdout);
   }
 };
@@ -74,7 +74,7 @@ int main(int argc, char* argv[])
 {
   const long frames = argc > 1 ? std::atol(argv[1]) : 5000;
   const long imports = argc > 2 ? std::atol(argv[2]) : 500;
-  const std::string scenePath = argc > 3 ? argv[3] : LABLIGHT_SOURCE_DIR "/data/scenes/lab8.json";
+  const std::string scenePath = argc > 3 ? argv[3] : LABLIGHT_SOURCE_DIR "/data/scenes/lab-specular-maps.json";
   const std::string modelPath = argc > 4 ? argv[4] : LABLIGHT_SOURCE_DIR "/data/models/crate.obj";
 
   lablight::RenderWindowStart start = lablight::startRenderWindow(lablight::Backend::EGL, false);
@@ -107,8 +107,8 @@ int main(int argc, char* argv[])
       }
     }
     std::printf("frames: %ld in %.1f s, growth %ld KiB after frame %ld, peak %.1f MiB\n", frames,
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(),
-      residentKiB() - growth.baseline, warmUp, mib(growth.peak));
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(), residentKiB() - growth.baseline,
+      warmUp, mib(growth.peak));
     window->RemoveRenderer(renderer);
   }
 
