@@ -23,3 +23,5 @@ add_test(NAME test_obj_hostile COMMAND test_obj_hostile)
 lablight_add_test_program(test_map_decoding test_map_decoding.cxx)
 target_link_libraries(test_map_decoding PRIVATE LabImportSummary LabHostileImages)
 add_test(NAME test_map_decoding COMMAND test_map_decoding)
+
+lablight_sanitize_tests()
