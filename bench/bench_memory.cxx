@@ -92,9 +92,9 @@ int main(int argc, char* argv[])
     vtkNew<vtkRenderer> renderer;
     window->AddRenderer(renderer);
     const lablight::Scene scene = lablight::loadScene(scenePath);
-    const lablight::BuiltScene built = lablight::buildScene(scene, renderer, { false, false });
+    const lablight::BuiltScene built = lablight::buildScene(scene, renderer, lablight::quietImport());
     lablight::placeCamera(scene.camera, renderer);
-    lablight::applyLabShading(renderer, *lablight::parseShadingModel(scene.shading.value_or("blinn-phong")));
+    lablight::applyLabShading(renderer, scene.shading.value_or(lablight::ShadingModel::BlinnPhong));
     Growth growth{ "frame " };
     const long warmUp = std::min(frames, 100L);
     for (long frame = 1; frame <= frames; ++frame)
