@@ -10,11 +10,13 @@ namespace
 using lablight::obj::Diagnostics;
 using lablight::obj::ObjData;
 
-// The parser's entry: the one line to change when its signature does (a piece count is
-// coming; then pass e.g. 1 + text.size() % 4 so that the merge of pieces is fuzzed too).
+// The parser's entry, cut into 1 to 4 pieces by the input's size so that the merge of
+// pieces is fuzzed too (and no threads start for one piece).
 ObjData parse(std::string_view text, Diagnostics& diagnostics)
 {
-  return lablight::obj::parseObj(text, diagnostics);
+  lablight::obj::ParseOptions options;
+  options.pieces = 1 + text.size() % 4;
+  return lablight::obj::parseObj(text, diagnostics, options);
 }
 
 void require(bool holds, const char* what)

@@ -118,8 +118,9 @@ TEST(App, BadOptionsAreOneLineAndExitTwo)
     "--camera-view-up: it lies along the line of sight");
   expectFailure({ "--camera-position", "1,2,3", "--camera-focal-point", "1,2,3" }, 2,
     "--camera-focal-point: the camera cannot look at its own position");
-  expectFailure(
-    { "--camera-view-angle", "200" }, 2, "--camera-view-angle: expected degrees between 0 and 180, got '200'");
+  expectFailure({ "--camera-view-angle", "200" }, 2, "--camera-view-angle: 200 is out of range [0.001, 179]");
+  // The scene file's range, not merely (0, 180).
+  expectFailure({ "--camera-view-angle", "179.5" }, 2, "--camera-view-angle: 179.5 is out of range [0.001, 179]");
   expectFailure({ "--reference-threshold", "-1", "--reference", out("ref.png") }, 2,
     "--reference-threshold: expected a number of at least 0");
   expectFailure({ "--verbose", "--quiet" }, 2, "--verbose and --quiet: give one of them");

@@ -160,9 +160,13 @@ void convert(const Texts& texts, Options& options)
   if (!texts.cameraViewAngle.empty())
   {
     auto degrees = parseNumbers(texts.cameraViewAngle, 1);
-    if (!degrees || !((*degrees)[0] > 0 && (*degrees)[0] < 180))
+    if (!degrees)
     {
-      usageError("--camera-view-angle: expected degrees between 0 and 180, got '" + texts.cameraViewAngle + "'");
+      usageError("--camera-view-angle: expected a number of degrees, got '" + texts.cameraViewAngle + "'");
+    }
+    if (!inside((*degrees)[0], range::viewAngle))
+    {
+      usageError("--camera-view-angle: " + outOfRange((*degrees)[0], range::viewAngle));
     }
     options.camera.viewAngle = (*degrees)[0];
   }
