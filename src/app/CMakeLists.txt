@@ -19,7 +19,6 @@ target_include_directories(LabLightApp PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/scene
   ${CMAKE_CURRENT_SOURCE_DIR}/output ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
 # Baselines are read with the import module's safe PNG decoder (LabImageFile.h).
-target_include_directories(LabLightApp PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)
 target_link_libraries(LabLightApp
   PUBLIC LabLight::Import LabLight::Shading LabLight::Context ${VTK_LIBRARIES}
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)

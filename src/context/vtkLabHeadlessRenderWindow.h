@@ -18,6 +18,7 @@ public:
   /// Makes the context and initialises VTK's OpenGL state on it. Returns false, with
   /// the reason in GetStartError(), when the context cannot start; never aborts.
   bool Start(std::string& why);
+  using vtkGenericOpenGLRenderWindow::Start; // VTK's Start() stays callable beside it
   const std::string& GetStartError() const { return this->StartError; }
 
   void Initialize() override;

@@ -1,8 +1,8 @@
 vtk_module_add_module(LabLight::Import
   SOURCES
+    LabImageFile.cxx
     vtkLabOBJImporter.cxx
     private/LabActorMaker.cxx
-    private/LabImageFile.cxx
     private/LabMapCache.cxx
     private/LabMappedFile.cxx
     private/LabMtl.cxx
@@ -14,8 +14,9 @@ vtk_module_add_module(LabLight::Import
     private/LabObjPiece.cxx
     private/LabTriangulate.cxx
   HEADERS vtkLabOBJImporter.h
-  NOWRAP_HEADERS LabObjPart.h)
-# The parser's and the map loader's headers (private/) are not installed.
+  NOWRAP_HEADERS LabImageFile.h LabObjPart.h)
+# The parser's and the map loader's headers (private/) are not installed; LabImageFile.h
+# is, for programs that read baselines and other images as safely as the maps.
 vtk_module_include(LabLight::Import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)
 # tinyobjloader (MTL files), libpng and libjpeg (maps) are used inside the module only:
 # none of their headers is installed.

@@ -3,7 +3,6 @@
 add_library(LabTestSupport STATIC LabTestSupport.cxx LabProcess.cxx)
 target_include_directories(LabTestSupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # PNGs are read with the import module's safe decoder (LabImageFile.h), as lablight reads them.
-target_include_directories(LabTestSupport PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)
 target_link_libraries(LabTestSupport PUBLIC
   LabLight::Import LabLight::Shading LabLight::Context ${VTK_LIBRARIES} GTest::gtest GTest::gtest_main)
 target_compile_definitions(LabTestSupport PUBLIC
