@@ -45,6 +45,14 @@ void expectSphere(const labtest::Image& image)
   EXPECT_GT(labtest::luminanceDeviation(image), 3.0) << "the image is blank";
 }
 
+// The sphere, in an image of exactly width x height.
+void expectSphereOfSize(const labtest::Image& image, int width, int height)
+{
+  ASSERT_EQ(image.width, width);
+  ASSERT_EQ(image.height, height);
+  expectSphere(image);
+}
+
 // A window of the backend under test showing the sphere scene; null when it cannot start.
 vtkSmartPointer<vtkRenderWindow> sphereWindow(int width, int height)
 {
@@ -61,10 +69,7 @@ TEST(RenderWindow, DrawsASphereAtTheRequestedSize)
 {
   auto window = sphereWindow(320, 240);
   ASSERT_TRUE(window);
-  labtest::Image image = labtest::grab(window);
-  ASSERT_EQ(image.width, 320);
-  ASSERT_EQ(image.height, 240);
-  expectSphere(image);
+  expectSphereOfSize(labtest::grab(window), 320, 240);
 }
 
 TEST(RenderWindow, FollowsAResize)
@@ -73,12 +78,9 @@ TEST(RenderWindow, FollowsAResize)
   ASSERT_TRUE(window);
   labtest::Image first = labtest::grab(window);
   window->SetSize(300, 280);
-  labtest::Image second = labtest::grab(window);
   EXPECT_EQ(first.width, 200);
   EXPECT_EQ(first.height, 100);
-  ASSERT_EQ(second.width, 300);
-  ASSERT_EQ(second.height, 280);
-  expectSphere(second);
+  expectSphereOfSize(labtest::grab(window), 300, 280);
 }
 
 TEST(RenderWindow, RendersAgainAfterAnotherWindowClosed)
