@@ -32,6 +32,9 @@ find_package(tinyobjloader REQUIRED)
 # let libpng's longjmp kill the process on a corrupt file): the same libraries VTK links.
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
+# stb_image decodes the other formats maps come in (BMP, TGA, PNM, HDR, GIF, PSD).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 # GoogleTest is found in tests/, Google Benchmark in bench/: only when they are built.

@@ -18,6 +18,6 @@ vtk_module_add_module(LabLight::Import
 # The parser's and the map loader's headers (private/) are not installed; LabImageFile.h
 # is, for programs that read baselines and other images as safely as the maps.
 vtk_module_include(LabLight::Import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)
-# tinyobjloader (MTL files), libpng and libjpeg (maps) are used inside the module only:
+# tinyobjloader (MTL files), libpng, libjpeg and stb_image (maps) are used inside the module only:
 # none of their headers is installed.
-vtk_module_link(LabLight::Import PRIVATE tinyobjloader::tinyobjloader PNG::PNG JPEG::JPEG)
+vtk_module_link(LabLight::Import PRIVATE tinyobjloader::tinyobjloader PNG::PNG JPEG::JPEG PkgConfig::stb)

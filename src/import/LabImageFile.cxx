@@ -6,6 +6,7 @@
 #include <jerror.h>
 #include <jpeglib.h>
 #include <png.h>
+#include <stb_image.h>
 
 #include <sys/stat.h>
 
@@ -371,6 +372,57 @@ DecodedImage jpegFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPi
   return result;
 }
 
+// ---- BMP, TGA, PNM, HDR, GIF, PSD: stb_image, whose errors are return values.
+struct StbPixels
+{
+  void operator()(stbi_uc* pixels) const { stbi_image_free(pixels); }
+};
+
+DecodedImage stbFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels)
+{
+  DecodedImage result;
+  int width = 0;
+  int height = 0;
+  int components = 0;
+  const auto failed = [&result]()
+  {
+    result.image = nullptr;
+    const std::string reason = stbi_failure_reason();
+    result.problem = "cannot be read as an image";
+    if (reason != "unknown image type") // the file is one of stb's formats, but broken
+    {
+      result.problem += " (" + reason + ")";
+    }
+    return result;
+  };
+  if (!stbi_info_from_file(file, &width, &height, &components))
+  {
+    return failed();
+  }
+  // An uncompressed format at its tightest (1 bit a pixel) or RLE (128 pixels in 2 bytes).
+  if (!acceptSize(result, std::uint32_t(width), std::uint32_t(height), maxPixels, double(width) * height, fileSize, 64))
+  {
+    return result;
+  }
+  std::unique_ptr<stbi_uc, StbPixels> pixels(stbi_load_from_file(file, &width, &height, &components, 0));
+  if (!pixels)
+  {
+    return failed();
+  }
+  result.image = allocate(width, height, components);
+  if (!result.image)
+  {
+    result.problem = "cannot be read as an image (out of memory)";
+    return result;
+  }
+  const size_t rowBytes = size_t(width) * components;
+  for (int y = 0; y < height; ++y)
+  {
+    std::memcpy(fileRow(result.image, y, rowBytes), pixels.get() + size_t(y) * rowBytes, rowBytes);
+  }
+  return result;
+}
+
 using Decoder = DecodedImage (*)(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels);
 
 DecodedImage decodeFile(const std::string& path, std::int64_t maxPixels, Decoder decoder)
@@ -410,5 +462,9 @@ DecodedImage decodePng(const std::string& path, std::int64_t maxPixels)
 DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels)
 {
   return decodeFile(path, maxPixels, jpegFrom);
+}
+DecodedImage decodeOther(const std::string& path, std::int64_t maxPixels)
+{
+  return decodeFile(path, maxPixels, stbFrom);
 }
 }

@@ -1,5 +1,6 @@
-// Decoding PNG and JPEG files without crashing on hostile ones: libpng and libjpeg-turbo
-// with error handlers that return (VTK's readers let libpng's longjmp kill the process),
+// Decoding image files without crashing on hostile ones: libpng and libjpeg-turbo with
+// error handlers that return (VTK's readers let libpng's longjmp kill the process), and
+// stb_image for the other formats maps come in (VTK's BMP reader dies on a bad header);
 // the declared size checked against a pixel limit before anything is allocated.
 #ifndef LabImageFile_h
 #define LabImageFile_h
@@ -18,7 +19,7 @@ enum class ImageFormat
 {
   Png,
   Jpeg,
-  Other, // neither signature: left to VTK's readers
+  Other, // neither signature: BMP, TGA, PNM, HDR, GIF, PSD (stb_image)
   Unreadable
 };
 
@@ -39,6 +40,8 @@ struct DecodedImage
 LABLIGHTIMPORT_EXPORT DecodedImage decodePng(const std::string& path, std::int64_t maxPixels);
 /// Decodes a baseline or grey JPEG; a truncated one is a problem, not a grey-padded image.
 LABLIGHTIMPORT_EXPORT DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels);
+/// Decodes BMP, TGA, PNM, HDR (tone-mapped to 8 bits), GIF (its first frame) or PSD.
+LABLIGHTIMPORT_EXPORT DecodedImage decodeOther(const std::string& path, std::int64_t maxPixels);
 }
 
 #endif

@@ -157,9 +157,12 @@ TEST(App, VTKsOwnMessagesAreOursAndOneLine)
   const std::string folder = out("broken-map");
   fs::create_directories(folder);
   std::ofstream(folder + "/box.obj") << "mtllib box.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nusemtl m\nf 1/1 2/1 3/1\n";
-  std::ofstream(folder + "/box.mtl") << "newmtl m\nmap_Kd broken.tga\n";
-  std::ofstream(folder + "/broken.tga") << "not an image at all, but long enough to be read as a header";
-  const std::string warning = "lablight: warning: box.obj: material 'm': map_Kd 'broken.tga' cannot be read as an "
+  // A TIFF's signature, then garbage: VTK's reader factory asks each reader, and the TGA
+  // reader (TGA has no signature) says why it will not read it.
+  std::ofstream(folder + "/box.mtl") << "newmtl m\nmap_Kd broken.tif\n";
+  std::ofstream(folder + "/broken.tif") << "II*" << '\0'
+                                        << "not an image at all, but long enough to be read as a header";
+  const std::string warning = "lablight: warning: box.obj: material 'm': map_Kd 'broken.tif' cannot be read as an "
                               "image; the material keeps its colours\n";
   const std::string png = out("broken-map.png");
   const labtest::Run plain = runHeadless({ folder + "/box.obj", "--output", png });

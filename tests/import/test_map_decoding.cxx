@@ -152,7 +152,7 @@ TEST_F(MapDecoding, MaxTexturePixelsIsTheLargestMapRead)
 {
   labtest::writeBytes(this->path("four.png"), labtest::pngBytes(4, 4));
   labtest::writeBytes(this->path("four.jpg"), labtest::jpegBytes(4, 4));
-  vtkNew<vtkBMPWriter> bmp; // VTK's readers still read the formats that are not PNG or JPEG
+  vtkNew<vtkBMPWriter> bmp; // BMP is read by stb_image, as the other formats that are not PNG or JPEG
   vtkNew<vtkImageData> pixels;
   pixels->SetDimensions(4, 4, 1);
   pixels->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
@@ -202,4 +202,47 @@ TEST_F(MapDecoding, TextureRootRefusesMapsOutsideItAfterDotsAndLinks)
   auto aliased = import(file, 0, this->path("alias/sub/.."));
   EXPECT_EQ(aliased->GetWarnings().size(), 2u) << labtest::joined(aliased->GetWarnings());
   EXPECT_TRUE(hasMap(aliased, 0));
+}
+
+// Found by fuzz_texture: VTK's BMP reader dereferenced null on a header of 256x0 pixels at
+// 0 bits each. Such a BMP is one warning; a whole one keeps its pixels, row 0 at the bottom.
+TEST_F(MapDecoding, BadBmpHeaderIsOneWarningAndAWholeBmpKeepsItsPixels)
+{
+  std::string header(54, '\0');
+  header[0] = 'B';
+  header[1] = 'M';
+  header[10] = 54; // pixels at 54
+  header[14] = 40; // the header's own size
+  header[19] = 1;  // width 256, height 0, 0 planes, 0 bits a pixel
+  labtest::writeBytes(this->path("zero.bmp"), header + std::string(120, '\0'));
+  vtkNew<vtkImageData> pixels;
+  pixels->SetDimensions(2, 2, 1);
+  pixels->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  for (int y = 0; y < 2; ++y)
+  {
+    for (int x = 0; x < 2; ++x)
+    {
+      auto* rgb = static_cast<unsigned char*>(pixels->GetScalarPointer(x, y, 0));
+      rgb[0] = static_cast<unsigned char>(10 + x);
+      rgb[1] = static_cast<unsigned char>(20 + y);
+      rgb[2] = 30;
+    }
+  }
+  vtkNew<vtkBMPWriter> bmp;
+  bmp->SetInputData(pixels);
+  bmp->SetFileName(this->path("whole.bmp").c_str());
+  bmp->Write();
+  auto importer = import(this->model({ "whole.bmp", "zero.bmp" }));
+  ASSERT_EQ(importer->GetImportedActors().size(), 2u) << importer->GetErrorMessage();
+  EXPECT_EQ(importer->GetWarnings(), std::vector<std::string>{ refused(1, "zero.bmp", "cannot be read as an image") });
+  EXPECT_TRUE(hasMap(importer, 0));
+  EXPECT_FALSE(hasMap(importer, 1));
+  vtkImageData* image = vtkImageData::SafeDownCast(
+    labtest::propertyOf(importer, 0)->GetTexture("diffuseTexture")->GetInputDataObject(0, 0));
+  ASSERT_NE(image, nullptr);
+  const auto* corner = static_cast<unsigned char*>(image->GetScalarPointer(1, 0, 0));
+  EXPECT_EQ(corner[0], 11);
+  EXPECT_EQ(corner[1], 20);
+  EXPECT_EQ(corner[2], 30);
+  EXPECT_EQ(static_cast<unsigned char*>(image->GetScalarPointer(0, 1, 0))[1], 21);
 }

@@ -10,6 +10,8 @@
 #include <vtkTexture.h>
 #include <vtkTransform.h>
 
+#include <cstring>
+#include <fstream>
 #include <sstream>
 
 namespace lablight::obj
@@ -18,19 +20,19 @@ namespace
 {
 namespace fs = std::filesystem;
 
-// The formats other than PNG and JPEG that maps are read in, by VTK's readers. Others
-// that VTK's factory knows (MetaImage, DICOM, ...) are no texture formats, and some name
-// further files that could lie outside the texture root.
+// TIFF, which stb_image does not read, is read by VTK's reader (libtiff's errors return).
+// Other formats VTK's factory knows (MetaImage, DICOM, ...) are no texture formats, and
+// some name further files that could lie outside the texture root.
 bool isMapReader(vtkImageReader2* reader)
 {
-  for (const char* name : { "vtkBMPReader", "vtkTGAReader", "vtkTIFFReader", "vtkPNMReader", "vtkHDRReader" })
-  {
-    if (reader->IsA(name))
-    {
-      return true;
-    }
-  }
-  return false;
+  return reader->IsA("vtkTIFFReader");
+}
+
+bool isTiff(const std::string& file)
+{
+  char head[4] = {};
+  std::ifstream in(file, std::ios::binary);
+  return in.read(head, sizeof head) && (std::memcmp(head, "II*\0", 4) == 0 || std::memcmp(head, "MM\0*", 4) == 0);
 }
 
 // A VTK reader's errors, kept from the output window: the map's warning says it once.
@@ -92,7 +94,7 @@ DecodedImage readImage(const std::string& file, std::int64_t maxPixels)
     case ImageFormat::Jpeg:
       return decodeJpeg(file, maxPixels);
     case ImageFormat::Other:
-      return readWithVtk(file, maxPixels);
+      return isTiff(file) ? readWithVtk(file, maxPixels) : decodeOther(file, maxPixels);
     case ImageFormat::Unreadable:
       break;
   }
