@@ -60,6 +60,17 @@ private:
 
   void Replace()
   {
+    auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(this->Actor->GetShaderProperty());
+    if (!this->Actor->GetProperty()->GetLighting())
+    {
+      // Unlit, VTK declares no normal or eye-space position: its own unlit colour stays.
+      if (this->Replaced)
+      {
+        shaders->ClearAllFragmentShaderReplacements();
+      }
+      this->Replaced = this->Lit = false;
+      return;
+    }
     this->Actor->GetMapper()->Update(); // so that the input's texture coordinates are known
     const lablight::LightRig rig = lablight::eyeSpaceLights(this->Renderer);
     const bool lit = !rig.directional.empty() || !rig.point.empty();
@@ -76,7 +87,6 @@ private:
     }
     this->Replaced = true;
     this->Declarations = declarations;
-    auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(this->Actor->GetShaderProperty());
     shaders->ClearAllFragmentShaderReplacements();
     // Before VTK's own replacements, which then find these tags gone.
     shaders->AddFragmentShaderReplacement("//VTK::Light::Dec", true, declarations, false);

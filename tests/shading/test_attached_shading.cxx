@@ -128,3 +128,20 @@ TEST(AttachedShading, NoLightOnIsBlack)
     0)
     << "ambient is per light: no light, no colour";
 }
+
+// An actor with lighting off was a shader compile error, then a crash: it is drawn as VTK
+// draws it unlit (the lab mapper leaves it to VTK too), and lit again when lighting is back.
+TEST(AttachedShading, LightingOffIsVTKsUnlitColour)
+{
+  auto mapper = view(lablight::ShadingModel::BlinnPhong, false);
+  auto attached = view(lablight::ShadingModel::BlinnPhong, true);
+  ASSERT_TRUE(mapper->window && attached->window);
+  mapper->actor->GetProperty()->LightingOff();
+  attached->actor->GetProperty()->LightingOff();
+  const labtest::Image unlit = labtest::grab(attached->window);
+  EXPECT_LE(labtest::maxChannelDifference(labtest::grab(mapper->window), unlit), 1);
+  mapper->actor->GetProperty()->LightingOn();
+  attached->actor->GetProperty()->LightingOn();
+  expectSame(*mapper, *attached, "lighting on again");
+  EXPECT_GT(labtest::maxChannelDifference(labtest::grab(attached->window), unlit), 10) << "the lights are back";
+}
