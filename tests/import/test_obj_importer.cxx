@@ -76,6 +76,18 @@ TEST_F(ObjImporter, MtlValuesGoOntoTheProperty)
   EXPECT_EQ(importer->GetDetails()[0], "m.mtl: line 10: 'Km' skipped");
 }
 
+// tinyobjloader fills a missing Kd with 0.6 (or 0): a diffuse map would show at 60%, and a
+// material with only Ns would be specular only. The contract's Kd is (1, 1, 1).
+TEST_F(ObjImporter, NoKdIsWhite)
+{
+  this->write("m.mtl", "newmtl a\nmap_Kd nowhere.png\nnewmtl b\nNs 10\n");
+  auto importer = this->importText(std::string("mtllib m.mtl\n") + square + "usemtl a\nf 1 2 3\nusemtl b\nf 1 3 4\n");
+  ASSERT_EQ(importer->GetImportedActors().size(), 2u) << importer->GetErrorMessage();
+  EXPECT_EQ(colour(labtest::propertyOf(importer, 0)->GetDiffuseColor()), (std::array<double, 3>{ 1, 1, 1 }));
+  EXPECT_EQ(colour(labtest::propertyOf(importer, 1)->GetDiffuseColor()), (std::array<double, 3>{ 1, 1, 1 }));
+  EXPECT_DOUBLE_EQ(labtest::propertyOf(importer, 1)->GetSpecularPower(), 10);
+}
+
 TEST_F(ObjImporter, NsZeroIsKeptAsWritten)
 {
   this->write("m.mtl", "newmtl m\nNs 0\nKs 0.9 0.9 0.9\n");

@@ -18,10 +18,11 @@ const std::set<std::string> knownKeys = { "newmtl", "Ka", "Kd", "Ks", "Ke", "Kt"
   "map_Ka", "map_Kd", "map_Ks", "map_Ns", "map_d", "map_Ke", "map_Bump", "map_bump", "bump", "norm", "disp", "refl",
   "Pr", "Pm", "Ps", "Pc", "Pcr", "aniso", "anisor", "map_Pr", "map_Pm", "map_Ps" };
 
-/// Which materials gave Ks and Ns (tinyobjloader fills absent values with 0), and a
-/// detail for every key it skips.
+/// Which materials gave Kd, Ks and Ns (tinyobjloader fills absent values with 0.6 or 0),
+/// and a detail for every key it skips.
 struct Given
 {
+  std::set<std::string> kd;
   std::set<std::string> ks;
   std::set<std::string> ns;
 };
@@ -49,6 +50,10 @@ Given scanKeys(const std::string& text, Diagnostics& diagnostics)
     if (key == "newmtl")
     {
       material = trimmed(line.substr(line.find("newmtl") + 6));
+    }
+    else if (key == "Kd")
+    {
+      given.kd.insert(material);
     }
     else if (key == "Ks")
     {
@@ -142,6 +147,10 @@ bool readMtl(const fs::path& file, std::map<std::string, Material>& materials, D
   }
   for (tinyobj::material_t& values : parsed)
   {
+    if (given.kd.count(values.name) == 0)
+    {
+      std::fill(values.diffuse, values.diffuse + 3, 1.0f); // the contract's Kd: a map shows as it is
+    }
     if (given.ks.count(values.name) == 0)
     {
       std::fill(values.specular, values.specular + 3, 1.0f);
