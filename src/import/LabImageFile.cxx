@@ -451,6 +451,10 @@ ImageFormat sniffImageFormat(const std::string& path)
   {
     return ImageFormat::Jpeg;
   }
+  if (std::memcmp(head, "II*\0", 4) == 0 || std::memcmp(head, "MM\0*", 4) == 0)
+  {
+    return ImageFormat::Tiff;
+  }
   return ImageFormat::Other;
 }
 

@@ -19,7 +19,8 @@ enum class ImageFormat
 {
   Png,
   Jpeg,
-  Other, // neither signature: BMP, TGA, PNM, HDR, GIF, PSD (stb_image)
+  Tiff,
+  Other, // no signature of these: BMP, TGA, PNM, HDR, GIF, PSD (stb_image)
   Unreadable
 };
 

@@ -10,8 +10,6 @@
 #include <vtkTexture.h>
 #include <vtkTransform.h>
 
-#include <cstring>
-#include <fstream>
 #include <sstream>
 
 namespace lablight::obj
@@ -26,13 +24,6 @@ namespace fs = std::filesystem;
 bool isMapReader(vtkImageReader2* reader)
 {
   return reader->IsA("vtkTIFFReader");
-}
-
-bool isTiff(const std::string& file)
-{
-  char head[4] = {};
-  std::ifstream in(file, std::ios::binary);
-  return in.read(head, sizeof head) && (std::memcmp(head, "II*\0", 4) == 0 || std::memcmp(head, "MM\0*", 4) == 0);
 }
 
 // A VTK reader's errors, kept from the output window: the map's warning says it once.
@@ -93,8 +84,10 @@ DecodedImage readImage(const std::string& file, std::int64_t maxPixels)
       return decodePng(file, maxPixels);
     case ImageFormat::Jpeg:
       return decodeJpeg(file, maxPixels);
+    case ImageFormat::Tiff:
+      return readWithVtk(file, maxPixels);
     case ImageFormat::Other:
-      return isTiff(file) ? readWithVtk(file, maxPixels) : decodeOther(file, maxPixels);
+      return decodeOther(file, maxPixels);
     case ImageFormat::Unreadable:
       break;
   }
