@@ -1,29 +1,45 @@
-  // The lab's lighting in place of VTK's Light::Impl tag (functions: LabLightingDec.glsl).
-  // Tag names must not appear in these comments: VTK would substitute them.
-  // VTK's colour code gave diffuseColor (Kd), specularColor (Ks), specularPower (Ns) and
-  // opacity (d); its normal code gave normalVCVSOutput; vertexVC is the eye-space position.
-  Material material;
-  material.base = diffuseColor;
-  material.spec = specularColor;
+  // The lab's lighting in place of VTK's final lit colour (declarations: LabLightingDec.glsl).
+  // VTK's colour code gave diffuseColor (Kd), specularColor (Ks) and opacity (d); its normal
+  // code normalVCVSOutput; vertexVC is the eye-space position. LabShaderCode.cxx puts
+  // labDirLit[i], the shadow map's share of each directional light, before this.
+  // VTK's own convention for selections and vertices (ambient 1, diffuse 0): its colour stays.
+  if (ambientIntensity == 1.0 && diffuseIntensity == 0.0)
+  {
+    gl_FragData[0] = vec4(ambientColor, opacity);
+  }
+  else
+  {
+    LabMaterial material;
+    material.base = diffuseColor;
+    material.spec = specularColor;
 #ifdef LAB_DIFFUSE_MAP
-  material.base *= texture(LAB_DIFFUSE_MAP, tcoordVCVSOutput).rgb;
+    material.base *= texture(LAB_DIFFUSE_MAP, labMapCoordinate(labDiffuseTransform, tcoordVCVSOutput)).rgb;
 #endif
 #ifdef LAB_SPECULAR_MAP
-  material.spec *= texture(LAB_SPECULAR_MAP, tcoordVCVSOutput).rgb;
+    material.spec *= texture(LAB_SPECULAR_MAP, labMapCoordinate(labSpecularTransform, tcoordVCVSOutput)).rgb;
 #endif
-  // Ns 0 is common in exported files; pow(x, 0) would paint the object white.
-  material.shininess = clamp(specularPower, 1.0, 1000.0);
+    // Ns 0 is common in exported files; pow(x, 0) would paint the object white.
+    material.shininess = clamp(labShininess, 1.0, 1000.0);
 
-  vec3 labP = vertexVC.xyz;
-  vec3 labN = normalVCVSOutput;
-  vec3 labV = normalize(-labP);
-  vec3 labColour = vec3(0.0);
-  for (int i = 0; i < LAB_DIR_LIGHTS; ++i)
-  {
-    labColour += dirLightColour(dirLights[i], labN, labV, material);
+    vec3 labP = vertexVC.xyz;
+    vec3 labN = normalVCVSOutput;
+    // A parallel camera looks along -z everywhere.
+    vec3 labV = cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-labP);
+    vec3 labColour = vec3(0.0);
+    for (int i = 0; i < LAB_DIR_LIGHTS; ++i)
+    {
+      labColour += labShade(normalize(-labDirDirection[i]), labDirColour[i], labDirAmbient[i], labDirSpecular[i],
+        labDirLit[i], labN, labV, material);
+    }
+    for (int i = 0; i < LAB_POINT_LIGHTS; ++i)
+    {
+      vec3 toLight = labPointPosition[i] - labP;
+      float d = length(toLight);
+      labColour += labAttenuation(labPointAttenuation[i], d) *
+        labShade(toLight / d, labPointColour[i], labPointAmbient[i], labPointSpecular[i], 1.0, labN, labV, material);
+    }
+#ifdef LAB_EDGE_COLOUR
+    labColour = mix(labColour, edgeColor, emix); // VTK's edge code: its edge colour, unlit
+#endif
+    gl_FragData[0] = vec4(min(labColour, vec3(1.0)), opacity);
   }
-  for (int i = 0; i < LAB_POINT_LIGHTS; ++i)
-  {
-    labColour += pointLightColour(pointLights[i], labP, labN, labV, material);
-  }
-  gl_FragData[0] = vec4(min(labColour, vec3(1.0)), opacity);

@@ -1,15 +1,21 @@
-// The lab's lighting on an actor whose mapper stays as it is: the same GLSL as
-// vtkLabPolyDataMapper's, given through the actor's vtkShaderProperty, and the renderer's
-// lights sent on each draw by an observer of the mapper's UpdateShaderEvent.
+// The lab's lighting on an actor whose mapper stays as it is: the same GLSL and the same
+// replacements as vtkLabPolyDataMapper's (LabShaderCode.h), given through the actor's
+// vtkShaderProperty, and the lights as its custom uniforms, set before each render. Any
+// mapper that draws through vtkOpenGLPolyDataMapper's shaders takes it: composite data's
+// helpers and vtkOpenGLGlyph3DMapper's instanced glyphs too.
 #include "LabShading.h"
 
 #include "LabLightRig.h"
 #include "LabShaderCode.h"
+#include "vtkLabShading.h"
 
 #include <vtkActor.h>
-#include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkInformation.h>
+#include <vtkInformationObjectBaseKey.h>
+#include <vtkLightCollection.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLPolyDataMapper.h>
 #include <vtkOpenGLShaderProperty.h>
@@ -17,8 +23,7 @@
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkShaderProgram.h>
-#include <vtkTexture.h>
+#include <vtkUniforms.h>
 #include <vtkWeakPointer.h>
 
 namespace
@@ -33,21 +38,23 @@ public:
   vtkWeakPointer<vtkRenderer> Renderer;
   lablight::ShadingModel Model = lablight::ShadingModel::BlinnPhong;
 
-  void Execute(vtkObject*, unsigned long event, void* data) override
+  // Before the props draw: the light counts and the maps are compiled in.
+  void Execute(vtkObject*, unsigned long, void*) override
   {
     if (!this->Actor || !this->Renderer)
     {
       return;
     }
-    if (event == vtkCommand::StartEvent)
+    vtkRenderer* renderer = this->Renderer;
+    if (renderer->GetLights()->GetNumberOfItems() == 0 && renderer->GetAutomaticLightCreation())
     {
-      this->Replace(); // before the props draw: the light counts are compiled in
+      renderer->CreateLight(); // what VTK would do later in this frame: count its headlight now
     }
-    else if (event == vtkCommand::UpdateShaderEvent && this->Lit)
-    {
-      // Headlights have followed the camera by now, so the rig is gathered again.
-      lablight::sendLightRig(static_cast<vtkShaderProgram*>(data), lablight::eyeSpaceLights(this->Renderer));
-    }
+    renderer->UpdateLightsGeometryToFollowCamera(); // headlights and camera lights, for this camera
+    const lablight::LightRig rig = lablight::eyeSpaceLights(renderer);
+    this->Replace(rig);
+    auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(this->Actor->GetShaderProperty());
+    lablight::setLabUniforms(shaders->GetFragmentCustomUniforms(), lablight::labUniformValues(this->Actor, rig));
   }
 
 private:
@@ -58,63 +65,73 @@ private:
     return lablight::labMapsOf(this->Actor, tcoords ? tcoords->GetNumberOfComponents() : 0);
   }
 
-  void Replace()
+  void Replace(const lablight::LightRig& rig)
   {
-    auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(this->Actor->GetShaderProperty());
-    if (!this->Actor->GetProperty()->GetLighting())
-    {
-      // Unlit, VTK declares no normal or eye-space position: its own unlit colour stays.
-      if (this->Replaced)
-      {
-        shaders->ClearAllFragmentShaderReplacements();
-      }
-      this->Replaced = this->Lit = false;
-      return;
-    }
     this->Actor->GetMapper()->Update(); // so that the input's texture coordinates are known
-    const lablight::LightRig rig = lablight::eyeSpaceLights(this->Renderer);
-    const bool lit = !rig.directional.empty() || !rig.point.empty();
-    // No light on: VTK declares no normal or eye-space position, and the lab's colour is black.
-    const std::string declarations = lit
-      ? lablight::lightingDeclarations(this->Model, this->Maps(), int(rig.directional.size()), int(rig.point.size()))
-      : std::string();
-    const std::string implementation =
-      lit ? lablight::lightingImplementation() : "  gl_FragData[0] = vec4(0.0, 0.0, 0.0, opacity);\n";
-    this->Lit = lit;
-    if (this->Replaced && declarations == this->Declarations)
+    const std::string declarations = lablight::lightingDeclarations(this->Model, this->Maps(), rig, false);
+    std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);
+    if (rig.directional.empty() && rig.point.empty() && this->Actor->GetProperty()->GetLighting())
     {
-      return;
+      replacements.push_back(lablight::noLightReplacement());
     }
-    this->Replaced = true;
+    if (declarations == this->Declarations && replacements == this->Replacements)
+    {
+      return; // unchanged: the shaders stay as they were built
+    }
     this->Declarations = declarations;
+    this->Replacements = replacements;
+    auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(this->Actor->GetShaderProperty());
     shaders->ClearAllFragmentShaderReplacements();
-    // Before VTK's own replacements, which then find these tags gone.
+    // Before VTK's own replacements, which keep the tag; the rest once VTK has written its shader.
     shaders->AddFragmentShaderReplacement("//VTK::Light::Dec", true, declarations, false);
-    shaders->AddFragmentShaderReplacement("//VTK::Light::Impl", true, implementation, false);
-    shaders->AddFragmentShaderReplacement("//VTK::TCoord::Impl", true, "", false);
+    for (const auto& r : replacements)
+    {
+      shaders->AddFragmentShaderReplacement(r.first, false, r.second, false);
+    }
   }
 
-  bool Replaced = false;
-  bool Lit = false;
-  std::string Declarations; // the code in place now: empty when no light is on
+  std::string Declarations;
+  std::vector<lablight::Replacement> Replacements;
 };
+
+// Whether the mapper draws through vtkOpenGLPolyDataMapper's shaders, which the lab's
+// replacements are written for.
+bool drawsPolyDataShaders(vtkMapper* mapper)
+{
+  return vtkOpenGLPolyDataMapper::SafeDownCast(mapper) || vtkGlyph3DMapper::SafeDownCast(mapper);
+}
 }
 
 namespace lablight
 {
 bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model)
 {
-  auto* mapper = vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper());
-  if (!mapper || !vtkOpenGLShaderProperty::SafeDownCast(actor->GetShaderProperty()))
+  if (!drawsPolyDataShaders(actor->GetMapper()) || !vtkOpenGLShaderProperty::SafeDownCast(actor->GetShaderProperty()))
   {
     return false;
+  }
+  vtkInformation* keys = actor->GetPropertyKeys();
+  if (!keys)
+  {
+    vtkNew<vtkInformation> created;
+    actor->SetPropertyKeys(created);
+    keys = created;
+  }
+  // Attached before to this renderer: only the model changes.
+  if (auto* attached = AttachedShading::SafeDownCast(keys->Get(vtkLabShading::ATTACHED_SHADING())))
+  {
+    if (attached->Renderer == renderer)
+    {
+      attached->Model = model;
+      return true;
+    }
   }
   vtkNew<AttachedShading> shading;
   shading->Actor = actor;
   shading->Renderer = renderer;
   shading->Model = model;
   renderer->AddObserver(vtkCommand::StartEvent, shading);
-  mapper->AddObserver(vtkCommand::UpdateShaderEvent, shading);
+  keys->Set(vtkLabShading::ATTACHED_SHADING(), shading);
   return true;
 }
 }

@@ -12,7 +12,7 @@ namespace lablight
 {
 /// The most lights of each kind the lab shader draws (shaders/LabLightingDec.glsl gets
 /// them as #defines); more are dropped with one warning.
-constexpr int maxDirectionalLights = 4;
+constexpr int maxDirectionalLights = 8;
 constexpr int maxPointLights = 32;
 
 /// The light the parameters describe: world space, or camera space when it follows the

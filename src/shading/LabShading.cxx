@@ -17,7 +17,7 @@ namespace
 // A plain polydata mapper, which the lab's mapper can stand in for; null for any other.
 vtkOpenGLPolyDataMapper* plainMapper(vtkMapper* mapper)
 {
-  // Subclasses (composite, glyph mappers) draw differently and are left as they are.
+  // Subclasses (composite data's) draw differently: the shading is attached to them instead.
   auto* plain = vtkOpenGLPolyDataMapper::SafeDownCast(mapper);
   return plain && std::strcmp(plain->GetClassName(), "vtkOpenGLPolyDataMapper") == 0 ? plain : nullptr;
 }
@@ -48,7 +48,8 @@ int applyLabShading(vtkRenderer* renderer, ShadingModel model)
       auto* plain = plainMapper(actor->GetMapper());
       if (!plain)
       {
-        ++others;
+        // Composite, glyph and other polydata mappers keep their own and get the shading attached.
+        others += attachLabShading(actor, renderer, model) ? 0 : 1;
         return;
       }
       auto& lab = replacements[plain];

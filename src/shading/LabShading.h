@@ -13,17 +13,20 @@ class vtkRenderer;
 namespace lablight
 {
 /// Gives every actor of the renderer the lab's lighting with `model`: each plain polydata
-/// mapper is replaced by a vtkLabPolyDataMapper with its input and settings, and lab mappers
-/// switch model. Returns how many actors kept another kind of mapper, unshaded by the lab.
+/// mapper is replaced by a vtkLabPolyDataMapper with its input and settings, lab mappers
+/// switch model, and composite, glyph and other OpenGL polydata mappers get the shading
+/// attached (attachLabShading). Returns how many actors kept another kind of mapper
+/// (volumes, images, 2D), unshaded by the lab.
 int applyLabShading(vtkRenderer* renderer, ShadingModel model = ShadingModel::BlinnPhong);
 
 /// The same for one actor. Returns false when its mapper is of another kind and was kept.
 bool applyLabShading(vtkActor* actor, ShadingModel model = ShadingModel::BlinnPhong);
 
 /// Gives one actor of the renderer the lab's lighting and leaves its mapper as it is: the
-/// same GLSL goes in through the actor's vtkShaderProperty, and the renderer's lights are
-/// sent on each draw. For surfaces drawn by an OpenGL polydata mapper (false for others);
-/// the actor's own fragment shader replacements give way to the lab's.
+/// same GLSL goes in through the actor's vtkShaderProperty, and the renderer's lights as its
+/// custom uniforms before each render. For mappers that draw through vtkOpenGLPolyDataMapper's
+/// shaders (polydata, composite data, vtkGlyph3DMapper; false for others); the actor's own
+/// fragment shader replacements give way to the lab's. Attaching again switches the model.
 bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model = ShadingModel::BlinnPhong);
 
 /// Calls `visit` with each actor of the renderer, in the renderer's order.

@@ -6,25 +6,25 @@
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLVertexBufferObjectGroup.h>
-#include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkShaderProgram.h>
 
 #include <map>
 #include <string>
-#include <vector>
 
 vtkStandardNewMacro(vtkLabPolyDataMapper);
 
 class vtkLabPolyDataMapper::vtkInternals
 {
 public:
-  // The lighting complexity the renderer asked for, per primitive, before the lab raised
-  // it to 1 so that VTK declares the normal and the eye-space position the lab needs.
-  std::map<const vtkOpenGLHelper*, int> RendererLightComplexity;
-  // This frame's lights, and the light counts each primitive's shader was built for.
+  // This frame's lights, gathered when the primitive's shader was checked.
   lablight::LightRig Rig;
-  std::map<const vtkOpenGLHelper*, std::pair<size_t, size_t>> BuiltLightCounts;
+  struct Primitive
+  {
+    lablight::LightRig BuiltFor; // the lights its shader was written for
+    bool Lit = false;            // whether the lab's code replaced VTK's lit colour
+  };
+  std::map<const vtkOpenGLHelper*, Primitive> Primitives;
   bool WarnedMapsWithoutTCoords = false;
 };
 
@@ -34,15 +34,6 @@ vtkLabPolyDataMapper::vtkLabPolyDataMapper()
 }
 
 vtkLabPolyDataMapper::~vtkLabPolyDataMapper() = default;
-
-namespace
-{
-bool isSurface(const vtkOpenGLHelper& cellBO)
-{
-  return cellBO.PrimitiveType == vtkOpenGLPolyDataMapper::PrimitiveTris ||
-    cellBO.PrimitiveType == vtkOpenGLPolyDataMapper::PrimitiveTriStrips;
-}
-}
 
 void vtkLabPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
@@ -56,39 +47,27 @@ void vtkLabPolyDataMapper::SetShadingModel(lablight::ShadingModel model)
   if (model != this->ShadingModel)
   {
     this->ShadingModel = model;
-    this->Modified(); // rebuilds the shaders
+    this->SettingsTime.Modified();
   }
 }
 
-bool vtkLabPolyDataMapper::LabShades(vtkOpenGLHelper& cellBO, vtkActor* actor)
+void vtkLabPolyDataMapper::SetUseMaps(bool use)
 {
-  return actor->GetProperty()->GetLighting() && !this->DrawingVertices &&
-    (isSurface(cellBO) || this->Internals->RendererLightComplexity[&cellBO] > 0);
+  if (use != this->UseMaps)
+  {
+    this->UseMaps = use;
+    this->SettingsTime.Modified();
+  }
 }
 
 bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
 {
-  auto& info = this->PrimitiveInfo[&cellBO];
-  auto asked = this->Internals->RendererLightComplexity.find(&cellBO);
-  if (asked != this->Internals->RendererLightComplexity.end())
-  {
-    info.LastLightComplexity = asked->second; // so that VTK compares like with like
-  }
   bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
-  this->Internals->RendererLightComplexity[&cellBO] = info.LastLightComplexity;
-  if (!this->LabShades(cellBO, actor))
-  {
-    return rebuild;
-  }
-  if (info.LastLightComplexity < 1)
-  {
-    info.LastLightComplexity = 1;
-  }
   this->Internals->Rig = lablight::eyeSpaceLights(ren);
-  const std::pair<size_t, size_t> counts(this->Internals->Rig.directional.size(), this->Internals->Rig.point.size());
-  auto& built = this->Internals->BuiltLightCounts[&cellBO];
-  rebuild = rebuild || built != counts;
-  built = counts;
+  auto& primitive = this->Internals->Primitives[&cellBO];
+  rebuild =
+    rebuild || cellBO.ShaderSourceTime < this->SettingsTime || !primitive.BuiltFor.sameShaderAs(this->Internals->Rig);
+  primitive.BuiltFor = this->Internals->Rig;
   return rebuild;
 }
 
@@ -112,26 +91,30 @@ lablight::LabMaps vtkLabPolyDataMapper::MapsOf(vtkActor* actor)
 void vtkLabPolyDataMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor)
 {
-  if (this->LabShades(*this->LastBoundBO, actor))
-  {
-    // Substituted before VTK's own replacements, which then find these tags gone.
-    std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec",
-      lablight::lightingDeclarations(this->ShadingModel, this->MapsOf(actor),
-        int(this->Internals->Rig.directional.size()), int(this->Internals->Rig.point.size())));
-    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", lablight::lightingImplementation());
-    vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", "");
-    shaders[vtkShader::Fragment]->SetSource(fs);
-  }
+  const lablight::LightRig& rig = this->Internals->Rig;
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  vtkShaderProgram::Substitute(
+    fs, "//VTK::Light::Dec", lablight::lightingDeclarations(this->ShadingModel, this->MapsOf(actor), rig, true));
+  shaders[vtkShader::Fragment]->SetSource(fs);
+
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
+
+  fs = shaders[vtkShader::Fragment]->GetSource();
+  std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);
+  if (rig.directional.empty() && rig.point.empty() && actor->GetProperty()->GetLighting())
+  {
+    replacements.push_back(lablight::noLightReplacement());
+  }
+  this->Internals->Primitives[this->LastBoundBO].Lit = lablight::replaceInShader(fs, replacements);
+  shaders[vtkShader::Fragment]->SetSource(fs);
 }
 
 void vtkLabPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
 {
-  if (!this->LabShades(cellBO, actor))
+  if (!this->Internals->Primitives[&cellBO].Lit)
   {
     this->Superclass::SetLightingShaderParameters(cellBO, ren, actor);
     return;
   }
-  lablight::sendLightRig(cellBO.Program, this->Internals->Rig); // gathered when the shader was checked
+  lablight::setLabUniforms(cellBO.Program, lablight::labUniformValues(actor, this->Internals->Rig));
 }

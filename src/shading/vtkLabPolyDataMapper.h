@@ -1,14 +1,17 @@
 // vtkLabPolyDataMapper: VTK's polydata mapper with the lab's lighting in place of VTK's.
 //
-// The lab's GLSL (shaders/) replaces //VTK::Light::Dec and //VTK::Light::Impl, and
-// //VTK::TCoord::Impl (VTK's multiply of the lit colour by every texture): texturing is
-// the lab's diffuse map (sampler "diffuseTexture", else the actor's texture) and specular
-// map ("specularTexture"). The material comes from the actor's vtkProperty:
-//   Kd = Diffuse x DiffuseColor (or the point scalars' colours), Ks = Specular x SpecularColor,
-//   Ns = SpecularPower (clamped to 1..1000), d = Opacity; Ambient and AmbientColor are unused.
+// VTK writes its whole shader, with every hook of its render passes and features; the lab's
+// GLSL (shaders/) then takes the place of VTK's final lit colour and of its multiply of that
+// colour by every texture (LabShaderCode.h). Texturing is the lab's diffuse map (sampler
+// "diffuseTexture", else the actor's texture) and specular map ("specularTexture"), each
+// with its own texture transform. The material comes from the actor's vtkProperty:
+//   Kd = Diffuse x DiffuseColor (or the scalars' colours), Ks = Specular x SpecularColor,
+//   Ns = vtkLabShading::GetShininess (SpecularPower, or above 128 what SetShininess gave),
+//   d = Opacity; Ambient and AmbientColor are unused.
 // Lights are the renderer's (vtkLabLight.h says how their fields are read), sent every frame.
-// Geometry without normals is shaded with its faces' normals; a property with lighting off,
-// and lines or points with no normals, are drawn as VTK draws them.
+// What VTK draws unlit (lighting off, lines and points without normals) stays VTK's, and so
+// do its selections and vertices; edges keep their colour; a shadow-map pass's shadows and
+// SSAO apply to the lab's colour.
 #ifndef vtkLabPolyDataMapper_h
 #define vtkLabPolyDataMapper_h
 
@@ -31,12 +34,13 @@ public:
   vtkTypeMacro(vtkLabPolyDataMapper, vtkOpenGLPolyDataMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// A change rebuilds the shaders, not the vertex buffers.
   void SetShadingModel(lablight::ShadingModel model);
   lablight::ShadingModel GetShadingModel() const { return this->ShadingModel; }
 
   /// Whether the diffuse and specular maps apply (on by default); off, every texel is 1. A
-  /// change rebuilds the shaders.
-  vtkSetMacro(UseMaps, bool);
+  /// change rebuilds the shaders, not the vertex buffers.
+  void SetUseMaps(bool use);
   vtkGetMacro(UseMaps, bool);
   vtkBooleanMacro(UseMaps, bool);
 
@@ -52,13 +56,12 @@ private:
   vtkLabPolyDataMapper(const vtkLabPolyDataMapper&) = delete;
   void operator=(const vtkLabPolyDataMapper&) = delete;
 
-  /// Whether the shader of the primitive being drawn gets the lab's lighting.
-  bool LabShades(vtkOpenGLHelper& cellBO, vtkActor* actor);
   lablight::LabMaps MapsOf(vtkActor* actor);
 
   lablight::ShadingModel ShadingModel = lablight::ShadingModel::BlinnPhong;
   bool UseMaps = true;
-  class vtkInternals; // the light rig and per-primitive state, kept out of this header
+  vtkTimeStamp SettingsTime; // the last change of the model or the maps
+  class vtkInternals;        // the light rig and per-primitive state, kept out of this header
   std::unique_ptr<vtkInternals> Internals;
 };
 

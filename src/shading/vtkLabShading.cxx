@@ -2,9 +2,35 @@
 
 #include "LabShading.h"
 
+#include <vtkInformation.h>
+#include <vtkInformationDoubleKey.h>
+#include <vtkInformationObjectBaseKey.h>
 #include <vtkObjectFactory.h>
+#include <vtkProperty.h>
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkLabShading);
+vtkInformationKeyMacro(vtkLabShading, SHININESS, Double);
+vtkInformationKeyMacro(vtkLabShading, ATTACHED_SHADING, ObjectBase);
+
+namespace
+{
+constexpr double vtkMaxSpecularPower = 128; // vtkProperty's clamp
+}
+
+void vtkLabShading::SetShininess(vtkProperty* property, double shininess)
+{
+  property->GetInformation()->Set(SHININESS(), shininess);
+  property->SetSpecularPower(std::min(shininess, vtkMaxSpecularPower));
+}
+
+double vtkLabShading::GetShininess(vtkProperty* property)
+{
+  vtkInformation* info = property->GetInformation();
+  const double power = property->GetSpecularPower();
+  return power >= vtkMaxSpecularPower && info && info->Has(SHININESS()) ? info->Get(SHININESS()) : power;
+}
 
 void vtkLabShading::PrintSelf(ostream& os, vtkIndent indent)
 {

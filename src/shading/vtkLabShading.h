@@ -8,6 +8,9 @@
 #include <vtkObject.h>
 
 class vtkActor;
+class vtkInformationDoubleKey;
+class vtkInformationObjectBaseKey;
+class vtkProperty;
 class vtkRenderer;
 
 class LABLIGHTSHADING_EXPORT vtkLabShading : public vtkObject
@@ -32,6 +35,18 @@ public:
   /// The lab's lighting for one actor of the renderer with its mapper kept as it is,
   /// through the actor's shader property (lablight::attachLabShading).
   static bool Attach(vtkActor* actor, vtkRenderer* renderer, int model = BlinnPhong);
+
+  /// The lab's shininess Ns (1 to 1000, as the contract clamps it) for a property:
+  /// vtkProperty::SetSpecularPower stops at 128, so SetShininess keeps the value in the
+  /// property's information (SHININESS) and sets SpecularPower to at most 128, which plain
+  /// VTK shading uses. GetShininess is SpecularPower, or SHININESS while SpecularPower is
+  /// at its ceiling of 128: a later SetSpecularPower below 128 is used as given.
+  static void SetShininess(vtkProperty* property, double shininess);
+  static double GetShininess(vtkProperty* property);
+  static vtkInformationDoubleKey* SHININESS();
+
+  /// On an actor's property keys: the lab shading attached to it (attachLabShading).
+  static vtkInformationObjectBaseKey* ATTACHED_SHADING();
 
 protected:
   vtkLabShading() = default;

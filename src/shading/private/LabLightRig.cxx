@@ -6,9 +6,7 @@
 #include <vtkLightCollection.h>
 #include <vtkMatrix4x4.h>
 #include <vtkRenderer.h>
-#include <vtkShaderProgram.h>
 
-#include <array>
 #include <atomic>
 #include <string>
 
@@ -16,43 +14,6 @@ namespace lablight
 {
 namespace
 {
-// The uniform names of every array element, made once rather than every frame.
-struct LightUniformNames
-{
-  struct Directional
-  {
-    std::string direction, colour, ambientStrength, specularStrength;
-  };
-  struct Point
-  {
-    std::string position, colour, attenuation, ambientStrength, specularStrength;
-  };
-  std::vector<Directional> directional;
-  std::vector<Point> point;
-
-  LightUniformNames()
-  {
-    for (int i = 0; i < maxDirectionalLights; ++i)
-    {
-      const std::string name = "dirLights[" + std::to_string(i) + "].";
-      directional.push_back(
-        { name + "direction", name + "colour", name + "ambientStrength", name + "specularStrength" });
-    }
-    for (int i = 0; i < maxPointLights; ++i)
-    {
-      const std::string name = "pointLights[" + std::to_string(i) + "].";
-      point.push_back({ name + "position", name + "colour", name + "attenuation", name + "ambientStrength",
-        name + "specularStrength" });
-    }
-  }
-};
-
-const LightUniformNames& lightUniformNames()
-{
-  static const LightUniformNames names;
-  return names;
-}
-
 void warnOnce(std::atomic<bool>& warned, const std::string& line)
 {
   if (!warned.exchange(true))
@@ -79,10 +40,17 @@ Vec3 colourOf(vtkLight* light)
   return { i * c[0], i * c[1], i * c[2] };
 }
 
-// A uniform's vec3: float, as the shader reads it.
-std::array<float, 3> uniform3(const Vec3& v)
+// How many of the renderer's lights that are on are plain vtkLights, not vtkLabLights.
+int plainLightsOn(vtkLightCollection* lights)
 {
-  return { float(v[0]), float(v[1]), float(v[2]) };
+  int count = 0;
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    count += light->GetSwitch() && !vtkLabLight::SafeDownCast(light) ? 1 : 0;
+  }
+  return count;
 }
 }
 
@@ -97,9 +65,10 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
   // so every light's transformed position is in world space here.
   vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
   vtkLightCollection* lights = renderer->GetLights();
+  const int plain = plainLightsOn(lights);
   vtkCollectionSimpleIterator it;
   lights->InitTraversal(it);
-  while (vtkLight* light = lights->GetNextLight(it))
+  for (int slot = 0; vtkLight* light = lights->GetNextLight(it); ++slot)
   {
     if (!light->GetSwitch())
     {
@@ -107,7 +76,7 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
     }
     double position[3];
     light->GetTransformedPosition(position);
-    const double ambient = vtkLabLight::AmbientStrengthOf(light);
+    const double ambient = vtkLabLight::AmbientStrengthOf(light) / (vtkLabLight::SafeDownCast(light) ? 1 : plain);
     const double specular = vtkLabLight::SpecularStrengthOf(light);
     if (!light->GetPositional())
     {
@@ -123,6 +92,7 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
       const double direction[3] = { focal[0] - position[0], focal[1] - position[1], focal[2] - position[2] };
       rig.directional.push_back(
         directionalLight(transformed(view, direction, 0.0), colourOf(light), ambient, specular));
+      rig.directionalSlots.push_back(slot);
     }
     else if (light->GetConeAngle() >= 90.0)
     {
@@ -145,28 +115,5 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
     }
   }
   return rig;
-}
-
-void sendLightRig(vtkShaderProgram* program, const LightRig& rig)
-{
-  const LightUniformNames& names = lightUniformNames();
-  for (size_t i = 0; i < rig.directional.size(); ++i)
-  {
-    const LightParameters& light = rig.directional[i];
-    program->SetUniform3f(names.directional[i].direction.c_str(), uniform3(light.direction).data());
-    program->SetUniform3f(names.directional[i].colour.c_str(), uniform3(light.colour).data());
-    program->SetUniformf(names.directional[i].ambientStrength.c_str(), float(light.ambient));
-    program->SetUniformf(names.directional[i].specularStrength.c_str(), float(light.specular));
-  }
-  for (size_t i = 0; i < rig.point.size(); ++i)
-  {
-    const LightParameters& light = rig.point[i];
-    const Attenuation& k = light.attenuation;
-    program->SetUniform3f(names.point[i].position.c_str(), uniform3(light.position).data());
-    program->SetUniform3f(names.point[i].colour.c_str(), uniform3(light.colour).data());
-    program->SetUniform3f(names.point[i].attenuation.c_str(), uniform3({ k.constant, k.linear, k.quadratic }).data());
-    program->SetUniformf(names.point[i].ambientStrength.c_str(), float(light.ambient));
-    program->SetUniformf(names.point[i].specularStrength.c_str(), float(light.specular));
-  }
 }
 }

@@ -3,20 +3,77 @@
 #include "LabLightingDec.h"
 #include "LabLightingImpl.h"
 #include "LabLights.h"
+#include "vtkLabShading.h"
 
 #include <vtkActor.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
 #include <vtkProperty.h>
+#include <vtkShaderProgram.h>
+#include <vtkTexture.h>
+#include <vtkTransform.h>
 
 #include <algorithm>
 
 namespace lablight
 {
-std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, int directionalLights, int pointLights)
+namespace
+{
+// The texts of VTK 9.1's vtkOpenGLPolyDataMapper and vtkShadowMapPass that the lab hooks;
+// tests/shading/test_vtk_features.cxx fails if a VTK version writes them otherwise.
+const char* const vtkLitColour = "gl_FragData[0] = vec4(ambientColor + diffuse + specular, opacity);";
+const char* const vtkUnlitColourLine = "gl_FragData[0] = vec4(ambientColor + diffuseColor, opacity);";
+const char* const vtkTextureMultiply = "gl_FragData[0] = gl_FragData[0] * tcolor;";
+const char* const vtkEdgeColour = "ambientColor = mix( ambientColor, edgeColor, emix);";
+
+std::string shadowFactor(int slot)
+{
+  return "vec2 factor" + std::to_string(slot) + " = ";
+}
+
+// Column-major, as glUniformMatrix4fv reads it.
+std::array<float, 16> uniformMatrix(vtkMatrix4x4* m)
+{
+  std::array<float, 16> out{};
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[c * 4 + r] = float(m->GetElement(r, c));
+    }
+  }
+  return out;
+}
+
+// A map's coordinates: VTK has already applied the actor texture's transform to every
+// coordinate; the map's own transform replaces it.
+std::array<float, 16> mapTransform(vtkTexture* map, vtkMatrix4x4* vtkApplied)
+{
+  vtkNew<vtkMatrix4x4> m;
+  if (vtkApplied)
+  {
+    vtkMatrix4x4::Invert(vtkApplied, m);
+  }
+  if (map && map->GetTransform())
+  {
+    vtkMatrix4x4::Multiply4x4(map->GetTransform()->GetMatrix(), m, m);
+  }
+  return uniformMatrix(m);
+}
+
+std::array<float, 3> floats(const Vec3& v)
+{
+  return { float(v[0]), float(v[1]), float(v[2]) };
+}
+}
+
+std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, const LightRig& rig, bool declareUniforms)
 {
   std::string code = "#define LAB_MAX_DIR_LIGHTS " + std::to_string(maxDirectionalLights) +
     "\n#define LAB_MAX_POINT_LIGHTS " + std::to_string(maxPointLights) + "\n#define LAB_DIR_LIGHTS " +
-    std::to_string(directionalLights) + "\n#define LAB_POINT_LIGHTS " + std::to_string(pointLights) +
-    "\n#define LAB_PHONG " + (model == ShadingModel::Phong ? "1" : "0") + "\n";
+    std::to_string(rig.directional.size()) + "\n#define LAB_POINT_LIGHTS " + std::to_string(rig.point.size()) +
+    "\n#define LAB_PHONG " + (model == ShadingModel::Phong ? "1" : "0") + "\n#define LAB_DECLARE_UNIFORMS " +
+    (declareUniforms ? "1" : "0") + "\n";
   if (!maps.diffuse.empty())
   {
     code += "#define LAB_DIFFUSE_MAP " + maps.diffuse + "\n";
@@ -25,7 +82,87 @@ std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, int di
   {
     code += "#define LAB_SPECULAR_MAP " + maps.specular + "\n";
   }
-  return code + LabLightingDec;
+  return code + LabLightingDec + "//VTK::Light::Dec\n";
+}
+
+std::vector<Replacement> labReplacements(const LightRig& rig)
+{
+  // Each directional light's share from the shadow-map pass, where it made one.
+  std::string implementation = "\n#define LAB_LIT 1\n  float labDirLit[LAB_MAX_DIR_LIGHTS];\n";
+  std::vector<Replacement> replacements;
+  for (size_t i = 0; i < rig.directional.size(); ++i)
+  {
+    const std::string slot = std::to_string(rig.directionalSlots[i]);
+    const std::string light = "labDirLit[" + std::to_string(i) + "]";
+    implementation +=
+      "  " + light + " = 1.0;\n#ifdef LAB_SHADOW_" + slot + "\n  " + light + " = factor" + slot + ".r;\n#endif\n";
+    replacements.emplace_back(shadowFactor(rig.directionalSlots[i]),
+      "\n#define LAB_SHADOW_" + slot + " 1\n" + shadowFactor(rig.directionalSlots[i]));
+  }
+  replacements.emplace_back(vtkLitColour, implementation + LabLightingImpl);
+  replacements.emplace_back(vtkTextureMultiply, std::string("\n#ifndef LAB_LIT\n") + vtkTextureMultiply + "\n#endif\n");
+  replacements.emplace_back(vtkEdgeColour, std::string(vtkEdgeColour) + "\n#define LAB_EDGE_COLOUR 1\n");
+  return replacements;
+}
+
+Replacement noLightReplacement()
+{
+  return { vtkUnlitColourLine,
+    "gl_FragData[0] = ambientIntensity == 1.0 && diffuseIntensity == 0.0 ? vec4(ambientColor, opacity) : "
+    "vec4(0.0, 0.0, 0.0, opacity);" };
+}
+
+bool replaceInShader(std::string& source, const std::vector<Replacement>& replacements)
+{
+  const bool lit = source.find(vtkLitColour) != std::string::npos;
+  for (const auto& r : replacements)
+  {
+    vtkShaderProgram::Substitute(source, r.first, r.second, false);
+  }
+  return lit;
+}
+
+LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
+{
+  LabUniformValues v;
+  for (const LightParameters& light : rig.directional)
+  {
+    v.dirDirection.push_back(floats(light.direction));
+    v.dirColour.push_back(floats(light.colour));
+    v.dirAmbient.push_back(float(light.ambient));
+    v.dirSpecular.push_back(float(light.specular));
+  }
+  for (const LightParameters& light : rig.point)
+  {
+    const Attenuation& k = light.attenuation;
+    v.pointPosition.push_back(floats(light.position));
+    v.pointColour.push_back(floats(light.colour));
+    v.pointAttenuation.push_back(floats({ k.constant, k.linear, k.quadratic }));
+    v.pointAmbient.push_back(float(light.ambient));
+    v.pointSpecular.push_back(float(light.specular));
+  }
+  // Custom uniforms keep the size they were declared with: always the shader's array sizes.
+  for (auto* values : { &v.dirDirection, &v.dirColour })
+  {
+    values->resize(maxDirectionalLights);
+  }
+  for (auto* values : { &v.pointPosition, &v.pointColour, &v.pointAttenuation })
+  {
+    values->resize(maxPointLights);
+  }
+  v.dirAmbient.resize(maxDirectionalLights);
+  v.dirSpecular.resize(maxDirectionalLights);
+  v.pointAmbient.resize(maxPointLights);
+  v.pointSpecular.resize(maxPointLights);
+  vtkProperty* property = actor->GetProperty();
+  v.shininess = float(vtkLabShading::GetShininess(property));
+  vtkTexture* actorTexture = actor->GetTexture();
+  vtkMatrix4x4* applied =
+    actorTexture && actorTexture->GetTransform() ? actorTexture->GetTransform()->GetMatrix() : nullptr;
+  vtkTexture* diffuse = property->GetTexture("diffuseTexture") ? property->GetTexture("diffuseTexture") : actorTexture;
+  v.diffuseTransform = mapTransform(diffuse, applied);
+  v.specularTransform = mapTransform(property->GetTexture("specularTexture"), applied);
+  return v;
 }
 
 LabMaps labMapsOf(const std::vector<std::string>& samplers)
@@ -56,10 +193,5 @@ LabMaps labMapsOf(vtkActor* actor, int textureCoordinateComponents, bool* ignore
     *ignored = dropped;
   }
   return dropped ? LabMaps{} : maps;
-}
-
-std::string lightingImplementation()
-{
-  return LabLightingImpl;
 }
 }

@@ -1,10 +1,18 @@
 // The lab's GLSL (shaders/*.glsl, embedded at build time) as VTK shader replacements.
+//
+// VTK writes its whole shader first, with every hook render passes and its other features
+// use (SSAO, shadow maps, edges, selection, picking); the lab then replaces only VTK's final
+// lit colour, so what VTK does not light (unlit actors, lines and points without normals,
+// the lighting-map pass's normals) stays VTK's own.
 #ifndef LabShaderCode_h
 #define LabShaderCode_h
 
+#include "LabLightRig.h"
 #include "LabShadingModel.h"
 
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkActor;
@@ -27,11 +35,57 @@ LabMaps labMapsOf(const std::vector<std::string>& samplers);
 /// `ignored`, when given, says whether that dropped any.
 LabMaps labMapsOf(vtkActor* actor, int textureCoordinateComponents, bool* ignored = nullptr);
 
-/// The code for //VTK::Light::Dec: the light counts (compile-time, so that the shader's
-/// loops unroll as VTK's own per-light code does), the model, the maps, then the functions.
-std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, int directionalLights, int pointLights);
-/// The code for //VTK::Light::Impl.
-std::string lightingImplementation();
+/// The code that goes before //VTK::Light::Dec (the tag stays for VTK): the light counts
+/// (compile-time, so that the loops unroll as VTK's own per-light code does), the model,
+/// the maps, the uniforms unless VTK declares them as custom uniforms, and the functions.
+std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, const LightRig& rig, bool declareUniforms);
+
+/// A piece of VTK's finished fragment shader and what the lab puts in its place.
+using Replacement = std::pair<std::string, std::string>;
+
+/// The replacements that make VTK's finished fragment shader the lab's: VTK's lit colour
+/// becomes the lab's, its texture multiply is skipped where the lab lit, and its edge code
+/// and the shadow-map pass's factors are made known to the lab's code.
+std::vector<Replacement> labReplacements(const LightRig& rig);
+
+/// With no light on VTK writes its unlit colour; the lab's is black (ambient is per light),
+/// but for VTK's selections and vertices (ambient 1, diffuse 0), which keep VTK's colour.
+Replacement noLightReplacement();
+
+/// Makes each replacement in a shader's source; returns whether VTK's lit colour was there.
+bool replaceInShader(std::string& source, const std::vector<Replacement>& replacements);
+
+/// The uniforms the lab's code reads besides VTK's, for one actor: the lights padded to the
+/// shader's array sizes, the shininess, and each map's texture-coordinate transform.
+struct LabUniformValues
+{
+  std::vector<std::array<float, 3>> dirDirection, dirColour, pointPosition, pointColour, pointAttenuation;
+  std::vector<float> dirAmbient, dirSpecular, pointAmbient, pointSpecular;
+  float shininess = 32;
+  std::array<float, 16> diffuseTransform{}, specularTransform{};
+};
+LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig);
+
+/// Sets them on a vtkShaderProgram or as vtkUniforms (the same calls on both).
+template <class Target>
+void setLabUniforms(Target* target, const LabUniformValues& v)
+{
+  const auto vec3s = [target](const char* name, const std::vector<std::array<float, 3>>& values)
+  { target->SetUniform3fv(name, int(values.size()), reinterpret_cast<const float(*)[3]>(values.data())); };
+  vec3s("labDirDirection", v.dirDirection);
+  vec3s("labDirColour", v.dirColour);
+  vec3s("labPointPosition", v.pointPosition);
+  vec3s("labPointColour", v.pointColour);
+  vec3s("labPointAttenuation", v.pointAttenuation);
+  target->SetUniform1fv("labDirAmbient", int(v.dirAmbient.size()), v.dirAmbient.data());
+  target->SetUniform1fv("labDirSpecular", int(v.dirSpecular.size()), v.dirSpecular.data());
+  target->SetUniform1fv("labPointAmbient", int(v.pointAmbient.size()), v.pointAmbient.data());
+  target->SetUniform1fv("labPointSpecular", int(v.pointSpecular.size()), v.pointSpecular.data());
+  target->SetUniformf("labShininess", v.shininess);
+  std::array<float, 16> diffuse = v.diffuseTransform, specular = v.specularTransform;
+  target->SetUniformMatrix4x4("labDiffuseTransform", diffuse.data());
+  target->SetUniformMatrix4x4("labSpecularTransform", specular.data());
+}
 }
 
 #endif
