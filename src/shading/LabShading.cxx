@@ -25,8 +25,19 @@ vtkOpenGLPolyDataMapper* plainMapper(vtkMapper* mapper)
 vtkSmartPointer<vtkLabPolyDataMapper> labReplacement(vtkOpenGLPolyDataMapper* plain, ShadingModel model)
 {
   auto lab = vtkSmartPointer<vtkLabPolyDataMapper>::New();
-  // vtkPolyDataMapper's copy: vtkOpenGLPolyDataMapper's adds only deprecated shader code.
+  // vtkPolyDataMapper's copy, not vtkOpenGLPolyDataMapper's with its deprecated shader code;
+  // neither copies the rest, which is VTK's since 9.0.
   lab->vtkPolyDataMapper::ShallowCopy(plain);
+  lab->SetPointIdArrayName(plain->GetPointIdArrayName());
+  lab->SetCellIdArrayName(plain->GetCellIdArrayName());
+  lab->SetProcessIdArrayName(plain->GetProcessIdArrayName());
+  lab->SetCompositeIdArrayName(plain->GetCompositeIdArrayName());
+  lab->SetSelection(plain->GetSelection());
+  lab->SetSeamlessU(plain->GetSeamlessU());
+  lab->SetSeamlessV(plain->GetSeamlessV());
+  lab->SetVBOShiftScaleMethod(plain->GetVBOShiftScaleMethod());
+  lab->SetPauseShiftScale(plain->GetPauseShiftScale());
+  lab->SetPopulateSelectionSettings(plain->GetPopulateSelectionSettings());
   lab->SetShadingModel(model);
   return lab;
 }

@@ -15,4 +15,13 @@ lablight_add_test_program(test_attached_shading test_attached_shading.cxx)
 target_link_libraries(test_attached_shading PRIVATE LabLightingReference)
 lablight_add_backend_test(test_attached_shading)
 
+# The conformance suite: VTK's rendering features under the lab's shading, against VTK's own.
+add_library(LabFeatureScene STATIC LabFeatureScene.cxx)
+target_link_libraries(LabFeatureScene PUBLIC LabLightingReference LabTestSupport LabLight::Shading GTest::gtest)
+foreach(suite test_vtk_features test_vtk_passes)
+  lablight_add_test_program(${suite} ${suite}.cxx)
+  target_link_libraries(${suite} PRIVATE LabFeatureScene)
+  lablight_add_backend_test(${suite})
+endforeach()
+
 lablight_sanitize_tests()

@@ -1,12 +1,16 @@
 #include "LabActorMaker.h"
 
 #include <vtkActor.h>
+#include <vtkInformation.h>
+#include <vtkInformationDoubleKey.h>
+#include <vtkInformationKeyLookup.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkTexture.h>
 
+#include <algorithm>
 #include <utility>
 
 namespace fs = std::filesystem;
@@ -31,6 +35,17 @@ const MapSlot mapSlots[] = {
   { "norm", "normalTexture", &tinyobj::material_t::normal_texname, &tinyobj::material_t::normal_texopt },
   { "map_Ke", "emissiveTexture", &tinyobj::material_t::emissive_texname, &tinyobj::material_t::emissive_texopt },
 };
+
+void setShininess(vtkProperty* property, double shininess)
+{
+  constexpr double vtkMaxSpecularPower = 128; // vtkProperty's clamp
+  property->SetSpecularPower(std::min(shininess, vtkMaxSpecularPower));
+  // Looked up by name: LabLight::Import does not link LabLight::Shading, which reads it.
+  if (auto* key = vtkInformationDoubleKey::SafeDownCast(vtkInformationKeyLookup::Find("SHININESS", "vtkLabShading")))
+  {
+    property->GetInformation()->Set(key, shininess);
+  }
+}
 }
 
 ActorMaker::ActorMaker(Diagnostics& diagnostics, const char* texturePath, MapRules rules)
@@ -51,9 +66,13 @@ vtkSmartPointer<vtkActor> ActorMaker::make(vtkPolyData* mesh, const Material& ma
   property->SetMaterialName(values.name.c_str());
   property->SetDiffuseColor(values.diffuse[0], values.diffuse[1], values.diffuse[2]);
   property->SetSpecularColor(values.specular[0], values.specular[1], values.specular[2]);
-  property->SetSpecular(1.0);                   // VTK's default 0 would scale Ks away
-  property->SetSpecularPower(values.shininess); // as written: the lab's shader clamps it
+  property->SetSpecular(1.0); // VTK's default 0 would scale Ks away
+  setShininess(property, values.shininess);
   property->SetOpacity(values.dissolve);
+  if (values.dissolve >= 1)
+  {
+    actor->ForceOpaqueOn(); // a diffuse map's alpha must not send an opaque material to VTK's translucent pass
+  }
   property->SetEmissiveFactor(values.emission[0], values.emission[1], values.emission[2]);
   for (const MapSlot& slot : mapSlots)
   {
