@@ -3,12 +3,15 @@
 #include "LabImportSummary.h"
 #include "LabObjTestFolder.h"
 #include "LabTestSupport.h"
+#include "vtkLabShading.h"
 
 #include <vtkActor.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
@@ -17,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +97,39 @@ TEST_F(ObjImporter, NsZeroIsKeptAsWritten)
   this->write("m.mtl", "newmtl m\nNs 0\nKs 0.9 0.9 0.9\n");
   auto importer = this->importText(std::string("mtllib m.mtl\n") + square + "usemtl m\nf 1 2 3\n");
   EXPECT_DOUBLE_EQ(labtest::propertyOf(importer, 0)->GetSpecularPower(), 0); // the shader clamps it
+}
+
+// vtkProperty::SetSpecularPower stops at 128: Blender's usual Ns 250 to 1000 reaches the lab
+// through vtkLabShading's shininess.
+TEST_F(ObjImporter, NsAbove128ReachesTheLab)
+{
+  this->write("m.mtl", "newmtl m\nNs 400\n");
+  auto importer = this->importText(std::string("mtllib m.mtl\n") + square + "usemtl m\nf 1 2 3\n");
+  vtkProperty* property = labtest::propertyOf(importer, 0);
+  EXPECT_DOUBLE_EQ(property->GetSpecularPower(), 128) << "plain VTK gets what it can draw";
+  EXPECT_DOUBLE_EQ(vtkLabShading::GetShininess(property), 400);
+}
+
+// A diffuse map with translucent texels made the actor translucent (the map is also the
+// actor's texture): VTK drew it in its translucent pass and the back of a closed model
+// showed through, though the material's d is 1.
+TEST_F(ObjImporter, AnOpaqueMaterialStaysOpaqueWithATranslucentMap)
+{
+  vtkNew<vtkImageData> rgba;
+  rgba->SetDimensions(2, 2, 1);
+  rgba->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  std::fill_n(static_cast<std::uint8_t*>(rgba->GetScalarPointer()), 16, std::uint8_t(100));
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(rgba);
+  writer->SetFileName((this->Folder / "alpha.png").string().c_str());
+  writer->Write();
+  this->write("m.mtl", "newmtl opaque\nmap_Kd alpha.png\nnewmtl glass\nd 0.5\nmap_Kd alpha.png\n");
+  auto importer = this->importText(
+    std::string("mtllib m.mtl\n") + square + "usemtl opaque\nf 1 2 3\nusemtl glass\nf 1 3 4\n");
+  ASSERT_EQ(importer->GetImportedActors().size(), 2u) << importer->GetErrorMessage();
+  ASSERT_TRUE(importer->GetImportedActors()[0]->GetTexture()->IsTranslucent()) << "the map has alpha";
+  EXPECT_FALSE(importer->GetImportedActors()[0]->HasTranslucentPolygonalGeometry());
+  EXPECT_TRUE(importer->GetImportedActors()[1]->HasTranslucentPolygonalGeometry()) << "d 0.5 is translucent";
 }
 
 TEST_F(ObjImporter, NoMtlGivesTheDefaultMaterialAndOneWarning)
