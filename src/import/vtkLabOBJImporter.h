@@ -6,8 +6,10 @@
  * One actor per material, all its faces, lines and points merged into one vtkPolyData
  * (points, normals, the "TextureCoordinates" array, "VertexColors" when the file has
  * them, and the cell array "PartId" indexing GetParts()). The material goes onto the
- * vtkProperty: Kd diffuse colour, Ks specular colour, Ns specular power as written, d
- * opacity, Ke emissive factor, and the maps as property textures "diffuseTexture",
+ * vtkProperty: Kd diffuse colour, Ks specular colour, Ns as written (the specular power
+ * up to vtkProperty's 128, and whole in vtkLabShading::SHININESS when LabLight::Shading is
+ * loaded), d opacity (d = 1: the actor is forced opaque, whatever its map's alpha), Ke
+ * emissive factor, and the maps as property textures "diffuseTexture",
  * "specularTexture", "normalTexture" (bump or norm) and "emissiveTexture"; the diffuse
  * map is also the actor's texture, which plain VTK shading multiplies in.
  *

@@ -124,8 +124,8 @@ TEST_F(ObjImporter, AnOpaqueMaterialStaysOpaqueWithATranslucentMap)
   writer->SetFileName((this->Folder / "alpha.png").string().c_str());
   writer->Write();
   this->write("m.mtl", "newmtl opaque\nmap_Kd alpha.png\nnewmtl glass\nd 0.5\nmap_Kd alpha.png\n");
-  auto importer = this->importText(
-    std::string("mtllib m.mtl\n") + square + "usemtl opaque\nf 1 2 3\nusemtl glass\nf 1 3 4\n");
+  auto importer =
+    this->importText(std::string("mtllib m.mtl\n") + square + "usemtl opaque\nf 1 2 3\nusemtl glass\nf 1 3 4\n");
   ASSERT_EQ(importer->GetImportedActors().size(), 2u) << importer->GetErrorMessage();
   ASSERT_TRUE(importer->GetImportedActors()[0]->GetTexture()->IsTranslucent()) << "the map has alpha";
   EXPECT_FALSE(importer->GetImportedActors()[0]->HasTranslucentPolygonalGeometry());
