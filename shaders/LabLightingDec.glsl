@@ -21,13 +21,6 @@ uniform mat4 labDiffuseTransform; // each map's own -s/-o, after undoing VTK's t
 uniform mat4 labSpecularTransform;
 #endif
 
-struct LabMaterial
-{
-  vec3 base; // Kd x diffuse map texel
-  vec3 spec; // Ks x specular map texel
-  float shininess;
-};
-
 float labAttenuation(vec3 k, float d)
 {
   return 1.0 / (k.x + k.y * d + k.z * d * d);
@@ -44,15 +37,23 @@ float labSpecularCoefficient(vec3 N, vec3 L, vec3 V, float shininess)
 #endif
 }
 
-// One light's ambient, diffuse and specular terms before attenuation; L points to the light.
-// `lit` is the share of the light that reaches the fragment (a shadow map's factor): the
-// ambient term is not cut by it.
-vec3 labShade(vec3 L, vec3 colour, float ambientStrength, float specularStrength, float lit, vec3 N, vec3 V,
-  LabMaterial material)
+// What the lights give, before the material: the sums of att·C·a, att·C·max(N·L, 0) and
+// att·C·s·k, so that colour = (ambient + diffuse)·base + specular·spec.
+struct LabTerms
 {
-  float diffuse = max(dot(N, L), 0.0);
-  float specular = specularStrength * labSpecularCoefficient(N, L, V, material.shininess);
-  return colour * ((ambientStrength + lit * diffuse) * material.base + lit * specular * material.spec);
+  vec3 ambient;
+  vec3 diffuse;
+  vec3 specular;
+};
+
+// Adds one light, L pointing to it, with `weight` = att·C; `lit` is the share of the light
+// that reaches the fragment (a shadow map's factor), which does not cut the ambient term.
+void labAddLight(inout LabTerms terms, vec3 L, vec3 weight, float ambientStrength, float specularStrength,
+  float lit, vec3 N, vec3 V, float shininess)
+{
+  terms.ambient += weight * ambientStrength;
+  terms.diffuse += weight * (lit * max(dot(N, L), 0.0));
+  terms.specular += weight * (lit * specularStrength * labSpecularCoefficient(N, L, V, shininess));
 }
 
 vec2 labMapCoordinate(mat4 transform, vec2 tcoord)

@@ -2,44 +2,37 @@
   // VTK's colour code gave diffuseColor (Kd), specularColor (Ks) and opacity (d); its normal
   // code normalVCVSOutput; vertexVC is the eye-space position. LabShaderCode.cxx puts
   // labDirLit[i], the shadow map's share of each directional light, before this.
-  // VTK's own convention for selections and vertices (ambient 1, diffuse 0): its colour stays.
-  if (ambientIntensity == 1.0 && diffuseIntensity == 0.0)
-  {
-    gl_FragData[0] = vec4(ambientColor, opacity);
-  }
-  else
-  {
-    LabMaterial material;
-    material.base = diffuseColor;
-    material.spec = specularColor;
+  vec3 labBase = diffuseColor; // Kd x diffuse map texel
+  vec3 labSpec = specularColor; // Ks x specular map texel
 #ifdef LAB_DIFFUSE_MAP
-    material.base *= texture(LAB_DIFFUSE_MAP, labMapCoordinate(labDiffuseTransform, tcoordVCVSOutput)).rgb;
+  labBase *= texture(LAB_DIFFUSE_MAP, labMapCoordinate(labDiffuseTransform, tcoordVCVSOutput)).rgb;
 #endif
 #ifdef LAB_SPECULAR_MAP
-    material.spec *= texture(LAB_SPECULAR_MAP, labMapCoordinate(labSpecularTransform, tcoordVCVSOutput)).rgb;
+  labSpec *= texture(LAB_SPECULAR_MAP, labMapCoordinate(labSpecularTransform, tcoordVCVSOutput)).rgb;
 #endif
-    // Ns 0 is common in exported files; pow(x, 0) would paint the object white.
-    material.shininess = clamp(labShininess, 1.0, 1000.0);
-
-    vec3 labP = vertexVC.xyz;
-    vec3 labN = normalVCVSOutput;
-    // A parallel camera looks along -z everywhere.
-    vec3 labV = cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-labP);
-    vec3 labColour = vec3(0.0);
-    for (int i = 0; i < LAB_DIR_LIGHTS; ++i)
-    {
-      labColour += labShade(normalize(-labDirDirection[i]), labDirColour[i], labDirAmbient[i], labDirSpecular[i],
-        labDirLit[i], labN, labV, material);
-    }
-    for (int i = 0; i < LAB_POINT_LIGHTS; ++i)
-    {
-      vec3 toLight = labPointPosition[i] - labP;
-      float d = length(toLight);
-      labColour += labAttenuation(labPointAttenuation[i], d) *
-        labShade(toLight / d, labPointColour[i], labPointAmbient[i], labPointSpecular[i], 1.0, labN, labV, material);
-    }
-#ifdef LAB_EDGE_COLOUR
-    labColour = mix(labColour, edgeColor, emix); // VTK's edge code: its edge colour, unlit
-#endif
-    gl_FragData[0] = vec4(min(labColour, vec3(1.0)), opacity);
+  // Ns 0 is common in exported files; pow(x, 0) would paint the object white.
+  float labN_s = clamp(labShininess, 1.0, 1000.0);
+  vec3 labP = vertexVC.xyz;
+  vec3 labN = normalVCVSOutput;
+  // A parallel camera looks along -z everywhere.
+  vec3 labV = cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-labP);
+  LabTerms labTerms = LabTerms(vec3(0.0), vec3(0.0), vec3(0.0));
+  for (int i = 0; i < LAB_DIR_LIGHTS; ++i)
+  {
+    labAddLight(labTerms, normalize(-labDirDirection[i]), labDirColour[i], labDirAmbient[i], labDirSpecular[i],
+      labDirLit[i], labN, labV, labN_s);
   }
+  for (int i = 0; i < LAB_POINT_LIGHTS; ++i)
+  {
+    vec3 toLight = labPointPosition[i] - labP;
+    float d = length(toLight);
+    labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labPointColour[i],
+      labPointAmbient[i], labPointSpecular[i], 1.0, labN, labV, labN_s);
+  }
+  vec3 labColour = (labTerms.ambient + labTerms.diffuse) * labBase + labTerms.specular * labSpec;
+#ifdef LAB_EDGE_COLOUR
+  labColour = mix(labColour, edgeColor, emix); // VTK's edge code: its edge colour, unlit
+#endif
+  // VTK's own convention for selections and vertices (ambient 1, diffuse 0): its colour stays.
+  bool labOverlay = ambientIntensity == 1.0 && diffuseIntensity == 0.0;
+  gl_FragData[0] = labOverlay ? vec4(ambientColor, opacity) : vec4(min(labColour, vec3(1.0)), opacity);

@@ -11,6 +11,8 @@
 
 #include <vtkActor.h>
 #include <vtkCommand.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkInformation.h>
@@ -58,10 +60,21 @@ public:
   }
 
 private:
+  // The texture coordinates are the input's, or its first polydata block's.
   lablight::LabMaps Maps() const
   {
-    auto* input = vtkPolyData::SafeDownCast(this->Actor->GetMapper()->GetInputDataObject(0, 0));
-    vtkDataArray* tcoords = input ? input->GetPointData()->GetTCoords() : nullptr;
+    vtkDataObject* input = this->Actor->GetMapper()->GetInputDataObject(0, 0);
+    auto* polydata = vtkPolyData::SafeDownCast(input);
+    if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+    {
+      vtkSmartPointer<vtkCompositeDataIterator> it =
+        vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal() && !polydata; it->GoToNextItem())
+      {
+        polydata = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+      }
+    }
+    vtkDataArray* tcoords = polydata ? polydata->GetPointData()->GetTCoords() : nullptr;
     return lablight::labMapsOf(this->Actor, tcoords ? tcoords->GetNumberOfComponents() : 0);
   }
 

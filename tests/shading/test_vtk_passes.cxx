@@ -1,5 +1,6 @@
 // The conformance suite, part 2: VTK's render passes, selection and picking, light kits,
 // composite data, glyphs and translucency under the lab's shading, against VTK's own.
+#include "LabCheckerTexture.h"
 #include "LabFeatureScene.h"
 #include "LabLights.h"
 #include "LabShading.h"
@@ -16,6 +17,7 @@
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
 #include <vtkLightKit.h>
+#include <vtkLightingMapPass.h>
 #include <vtkMatrix4x4.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkOpaquePass.h>
@@ -33,9 +35,13 @@
 #include <vtkSequencePass.h>
 #include <vtkShadowMapBakerPass.h>
 #include <vtkShadowMapPass.h>
+#include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using labtest::Image;
 using labtest::Shading;
@@ -170,6 +176,54 @@ TEST(VtkPasses, ShadowMapsLeaveTheAmbientTerm)
     {
       EXPECT_GT(ambientOnly, 100) << labtest::shadingName(shading) << ": well inside, only the ambient term";
     }
+  }
+}
+
+// vtkLightingMapPass: its normals are VTK's exactly; its luminance is VTK's encoding of the
+// lab's terms for a white material: (luminance of the ambient sum, diffuse, specular).
+TEST(VtkPasses, LightingMapPass)
+{
+  const lablight::LightParameters light = lablight::directionalLight({ -0.3, -0.4, -1 }, { 0.7, 0.7, 0.7 });
+  const auto build = [&light](vtkLightingMapPass::RenderMode type)
+  {
+    return [&light, type](vtkRenderer* r)
+    {
+      r->AddLight(lablight::makeLight(light));
+      auto actor = labtest::featureActor(labtest::featureQuad(), { 0.3, 0.6, 0.9 });
+      actor->RotateY(30);
+      r->AddActor(actor);
+      vtkNew<vtkLightingMapPass> map;
+      map->SetRenderType(type);
+      vtkNew<vtkRenderPassCollection> passes;
+      passes->AddItem(map);
+      vtkNew<vtkSequencePass> sequence;
+      sequence->SetPasses(passes);
+      vtkNew<vtkCameraPass> camera;
+      camera->SetDelegatePass(sequence);
+      r->SetPass(camera);
+    };
+  };
+  const Image vtkNormals = render(Shading::VTK, build(vtkLightingMapPass::NORMALS));
+  ASSERT_GT(labtest::luminanceDeviation(vtkNormals), 10.0);
+  const glm::dvec3 n(std::sin(glm::radians(30.0)), 0, std::cos(glm::radians(30.0)));
+  const auto term = [&](double base, double spec, double ambient)
+  {
+    labref::Material material;
+    material.base = glm::dvec3(base);
+    material.spec = glm::dvec3(spec);
+    lablight::LightParameters l = light;
+    l.ambient = ambient;
+    return labref::shade({ 0, 0, -5 }, n, material, oneLight(l), labref::Model::BlinnPhong).x;
+  };
+  const double diffuse = term(1, 0, 0);
+  const glm::dvec3 luminance(term(1, 0, light.ambient) - diffuse, diffuse, term(0, 1, 0));
+  for (Shading shading : { Shading::Lab, Shading::Attached })
+  {
+    EXPECT_LE(labtest::maxChannelDifference(render(shading, build(vtkLightingMapPass::NORMALS)), vtkNormals), 1)
+      << labtest::shadingName(shading);
+    const Image image = render(shading, build(vtkLightingMapPass::LUMINANCE));
+    ASSERT_FALSE(image.rgb.empty());
+    EXPECT_LE(labtest::offBy(image, cx, cy, luminance), tolerance) << labtest::shadingName(shading);
   }
 }
 
@@ -360,6 +414,37 @@ TEST(VtkPasses, CompositeDataBlocksAreLabShaded)
       EXPECT_LE(labtest::offBy(image, x, y, facingReference(kd, light, labtest::eyePoint(x, y))), tolerance)
         << labtest::shadingName(shading) << " at " << x;
     }
+  }
+}
+
+// Composite data's blocks get the diffuse map (a uniform texel, so any coordinate reads it).
+TEST(VtkPasses, CompositeDataGetsItsMaps)
+{
+  const lablight::LightParameters light = lablight::directionalLight({ 0.2, -0.3, -1 }, { 0.7, 0.7, 0.7 });
+  labtest::Checker uniform;
+  uniform.even = uniform.odd = { 102, 255, 51 };
+  const glm::dvec3 texel(0.4, 1.0, 0.2);
+  for (Shading shading : { Shading::Lab, Shading::Attached })
+  {
+    const Image image = render(shading,
+      [&](vtkRenderer* r)
+      {
+        r->AddLight(lablight::makeLight(light));
+        vtkNew<vtkMultiBlockDataSet> blocks;
+        blocks->SetNumberOfBlocks(1);
+        blocks->SetBlock(0, labtest::featureQuad());
+        vtkNew<vtkCompositePolyDataMapper2> mapper;
+        mapper->SetInputDataObject(blocks);
+        vtkNew<vtkActor> actor;
+        actor->SetMapper(mapper);
+        actor->GetProperty()->SetSpecular(1);
+        actor->GetProperty()->SetSpecularPower(32);
+        actor->GetProperty()->SetTexture("diffuseTexture", labtest::makeCheckerTexture(uniform));
+        r->AddActor(actor);
+      });
+    ASSERT_FALSE(image.rgb.empty());
+    EXPECT_LE(labtest::offBy(image, 50, 40, facingReference(texel, light, labtest::eyePoint(50, 40))), tolerance)
+      << labtest::shadingName(shading);
   }
 }
 

@@ -25,6 +25,7 @@ const char* const vtkLitColour = "gl_FragData[0] = vec4(ambientColor + diffuse +
 const char* const vtkUnlitColourLine = "gl_FragData[0] = vec4(ambientColor + diffuseColor, opacity);";
 const char* const vtkTextureMultiply = "gl_FragData[0] = gl_FragData[0] * tcolor;";
 const char* const vtkEdgeColour = "ambientColor = mix( ambientColor, edgeColor, emix);";
+const char* const vtkLuminance = "gl_FragData[0] = vec4(ambientY, diffuse.x, specular.x, 1.0);";
 
 std::string shadowFactor(int slot)
 {
@@ -102,6 +103,10 @@ std::vector<Replacement> labReplacements(const LightRig& rig)
   replacements.emplace_back(vtkLitColour, implementation + LabLightingImpl);
   replacements.emplace_back(vtkTextureMultiply, std::string("\n#ifndef LAB_LIT\n") + vtkTextureMultiply + "\n#endif\n");
   replacements.emplace_back(vtkEdgeColour, std::string(vtkEdgeColour) + "\n#define LAB_EDGE_COLOUR 1\n");
+  // vtkLightingMapPass's luminance: the lights' ambient (its luminance), diffuse and specular sums.
+  replacements.emplace_back(vtkLuminance,
+    "gl_FragData[0] = vec4(dot(vec3(0.2126, 0.7152, 0.0722), labTerms.ambient), labTerms.diffuse.x, "
+    "labTerms.specular.x, 1.0);");
   return replacements;
 }
 
