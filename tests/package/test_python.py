@@ -122,7 +122,12 @@ class KnownQuad(unittest.TestCase):
         prop.SetDiffuse(1.0)
         prop.SetSpecularColor(1, 1, 1)
         prop.SetSpecular(1.0)
-        prop.SetSpecularPower(ns)
+        if ns > 128:  # vtkProperty's SpecularPower stops at 128
+            lablight.vtkLabShading.SetShininess(prop, ns)
+            self.assertEqual(prop.GetSpecularPower(), 128)
+            self.assertEqual(lablight.vtkLabShading.GetShininess(prop), ns)
+        else:
+            prop.SetSpecularPower(ns)
         renderer = vtkRenderer()
         renderer.SetBackground(0, 0, 0)
         renderer.AddActor(actor)
@@ -178,6 +183,9 @@ class KnownQuad(unittest.TestCase):
 
     def test_directional_light(self):
         self.expect_matches_contract((1.0, 0.5, 0.2), 32, [self.lit_directional((-0.3, -0.4, -1.0))])
+
+    def test_shininess_above_128(self):
+        self.expect_matches_contract((0.3, 0.3, 0.3), 400, [self.lit_directional((0.1, 0.05, -1.0))])
 
     def test_point_light_with_the_labs_own_coefficients(self):
         self.expect_matches_contract((1, 1, 1), 32, [self.lit_point((-0.5, 0.5, 1.0), (1.0, 0.0045, 0.0075))])
