@@ -1,7 +1,7 @@
 // The lab's lighting model (shared/lab8-lighting.md), declared before VTK's Light::Dec tag.
 // Twin: tests/support/LabLightingReference.cxx computes the same colour on the CPU.
-// LabShaderCode.cxx defines LAB_MAX_DIR_LIGHTS, LAB_MAX_POINT_LIGHTS, the counts in use
-// LAB_DIR_LIGHTS and LAB_POINT_LIGHTS, LAB_PHONG (0 or 1), and LAB_DECLARE_UNIFORMS when
+// LabShaderCode.cxx defines LAB_MAX_DIR_LIGHTS, LAB_MAX_POINT_LIGHTS, LAB_MAX_SPOT_LIGHTS,
+// the counts in use LAB_DIR_LIGHTS, LAB_POINT_LIGHTS and LAB_SPOT_LIGHTS, LAB_PHONG (0 or 1), and LAB_DECLARE_UNIFORMS when
 // the uniforms are not VTK custom uniforms (which VTK then declares itself).
 // Everything here compiles on its own: VTK's shaders that the lab does not light keep it unused.
 
@@ -16,6 +16,14 @@ uniform vec3 labPointColour[LAB_MAX_POINT_LIGHTS];
 uniform vec3 labPointAttenuation[LAB_MAX_POINT_LIGHTS]; // Kc, Kl, Kq
 uniform float labPointAmbient[LAB_MAX_POINT_LIGHTS];
 uniform float labPointSpecular[LAB_MAX_POINT_LIGHTS];
+uniform vec3 labSpotPosition[LAB_MAX_SPOT_LIGHTS];
+uniform vec3 labSpotDirection[LAB_MAX_SPOT_LIGHTS]; // its axis, the way it shines
+uniform vec3 labSpotColour[LAB_MAX_SPOT_LIGHTS];
+uniform vec3 labSpotAttenuation[LAB_MAX_SPOT_LIGHTS];
+uniform float labSpotAmbient[LAB_MAX_SPOT_LIGHTS];
+uniform float labSpotSpecular[LAB_MAX_SPOT_LIGHTS];
+uniform float labSpotCosInner[LAB_MAX_SPOT_LIGHTS]; // cos of the inner and outer cones
+uniform float labSpotCosOuter[LAB_MAX_SPOT_LIGHTS];
 uniform float labShininess; // Ns as given: vtkProperty's SpecularPower stops at 128
 uniform mat4 labDiffuseTransform; // each map's own -s/-o, after undoing VTK's texture transform
 uniform mat4 labSpecularTransform;
@@ -47,13 +55,22 @@ struct LabTerms
 };
 
 // Adds one light, L pointing to it, with `weight` = att·C; `lit` is the share of the light
-// that reaches the fragment (a shadow map's factor), which does not cut the ambient term.
+// that reaches the fragment (a spot's cone times a shadow map's factor), which does not cut
+// the ambient term.
 void labAddLight(inout LabTerms terms, vec3 L, vec3 weight, float ambientStrength, float specularStrength,
   float lit, vec3 N, vec3 V, float shininess)
 {
   terms.ambient += weight * ambientStrength;
   terms.diffuse += weight * (lit * max(dot(N, L), 0.0));
   terms.specular += weight * (lit * specularStrength * labSpecularCoefficient(N, L, V, shininess));
+}
+
+// A spot light's soft edge: 1 inside the inner cone, 0 outside the outer, linear in the
+// cosine between (LearnOpenGL's soft spot); a hard edge where the cones are equal.
+float labSpotCone(vec3 L, vec3 axis, float cosInner, float cosOuter)
+{
+  float theta = dot(-L, normalize(axis));
+  return cosInner > cosOuter ? clamp((theta - cosOuter) / (cosInner - cosOuter), 0.0, 1.0) : step(cosOuter, theta);
 }
 
 vec2 labMapCoordinate(mat4 transform, vec2 tcoord)

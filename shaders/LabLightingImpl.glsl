@@ -1,7 +1,7 @@
   // The lab's lighting in place of VTK's final lit colour (declarations: LabLightingDec.glsl).
   // VTK's colour code gave diffuseColor (Kd), specularColor (Ks) and opacity (d); its normal
   // code normalVCVSOutput; vertexVC is the eye-space position. LabShaderCode.cxx puts
-  // labDirLit[i], the shadow map's share of each directional light, before this.
+  // labDirLit[i] and labSpotLit[i], the shadow map's share of each light, before this.
   vec3 labBase = diffuseColor; // Kd x diffuse map texel
   vec3 labSpec = specularColor; // Ks x specular map texel
 #ifdef LAB_DIFFUSE_MAP
@@ -28,6 +28,15 @@
     float d = length(toLight);
     labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labPointColour[i],
       labPointAmbient[i], labPointSpecular[i], 1.0, labN, labV, labN_s);
+  }
+  for (int i = 0; i < LAB_SPOT_LIGHTS; ++i)
+  {
+    vec3 toLight = labSpotPosition[i] - labP;
+    float d = length(toLight);
+    vec3 L = toLight / d;
+    labAddLight(labTerms, L, labAttenuation(labSpotAttenuation[i], d) * labSpotColour[i], labSpotAmbient[i],
+      labSpotSpecular[i], labSpotLit[i] * labSpotCone(L, labSpotDirection[i], labSpotCosInner[i], labSpotCosOuter[i]),
+      labN, labV, labN_s);
   }
   vec3 labColour = (labTerms.ambient + labTerms.diffuse) * labBase + labTerms.specular * labSpec;
 #ifdef LAB_EDGE_COLOUR

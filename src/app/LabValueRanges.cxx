@@ -27,6 +27,18 @@ std::string attenuationProblem(const Attenuation& attenuation)
   return attenuation.constant > 0 ? std::string() : "Kc must be above 0 (the light would divide by zero)";
 }
 
+std::string coneProblem(double inner, double outer)
+{
+  for (double angle : { inner, outer })
+  {
+    if (!inside(angle, range::cone))
+    {
+      return outOfRange(angle, range::cone);
+    }
+  }
+  return inner <= outer ? "" : "the inner cone " + describe(inner) + " is wider than the outer " + describe(outer);
+}
+
 std::string directionProblem(const Vec3& direction)
 {
   const bool zero = direction[0] == 0 && direction[1] == 0 && direction[2] == 0;

@@ -28,6 +28,7 @@ constexpr ValueRange viewAngle{ 1e-3, 179 }; // degrees
 constexpr ValueRange scale{ 1e-9, huge };
 constexpr ValueRange rotation{ -36000, 36000 }; // degrees
 constexpr ValueRange distance{ 0, huge };
+constexpr ValueRange cone{ 1e-3, 89.9 }; // a spot light's cones, degrees from its axis
 }
 
 /// A number as the messages write it (the stream's default: 1e+09, 0.001).
@@ -38,6 +39,8 @@ std::string outOfRange(double value, ValueRange range);
 
 /// Why these are no attenuation, or empty.
 std::string attenuationProblem(const Attenuation& attenuation);
+/// Why these are no spot light's cones (0 < inner <= outer < 90), or empty.
+std::string coneProblem(double inner, double outer);
 /// Why this is no direction, or empty.
 std::string directionProblem(const Vec3& direction);
 /// Why a camera cannot stand at `position` and look at `focalPoint`, or empty.

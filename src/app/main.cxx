@@ -49,6 +49,14 @@ Scene sceneOf(const Options& options)
     given.lights = options.lights;
   }
   overlaySettings(scene, given);
+  if (options.shadows)
+  {
+    scene.lights = scene.lights.value_or(defaultLightRig());
+    for (LightParameters& light : *scene.lights)
+    {
+      light.shadows = !light.isPoint(); // VTK's shadow maps are for directional and spot lights
+    }
+  }
   return scene;
 }
 

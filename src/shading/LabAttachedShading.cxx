@@ -83,7 +83,7 @@ private:
     this->Actor->GetMapper()->Update(); // so that the input's texture coordinates are known
     const std::string declarations = lablight::lightingDeclarations(this->Model, this->Maps(), rig, false);
     std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);
-    if (rig.directional.empty() && rig.point.empty() && this->Actor->GetProperty()->GetLighting())
+    if (rig.empty() && this->Actor->GetProperty()->GetLighting())
     {
       replacements.push_back(lablight::noLightReplacement());
     }

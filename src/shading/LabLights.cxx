@@ -19,7 +19,7 @@ vtkSmartPointer<vtkLabLight> makeLight(const LightParameters& parameters)
 {
   auto light = lightOfColour(parameters.colour, parameters.ambient, parameters.specular);
   light->SetLightTypeToSceneLight();
-  if (parameters.isPoint())
+  if (parameters.isPositional())
   {
     const Attenuation attenuation =
       parameters.range ? attenuationForRange(*parameters.range).preset.attenuation : parameters.attenuation;
@@ -28,7 +28,15 @@ vtkSmartPointer<vtkLabLight> makeLight(const LightParameters& parameters)
     light->SetPosition(parameters.position.data());
     light->SetAttenuationValues(attenuation.constant, attenuation.linear, attenuation.quadratic);
   }
-  else
+  if (parameters.isSpot())
+  {
+    const Vec3& p = parameters.position;
+    const Vec3& d = parameters.direction;
+    light->SetFocalPoint(p[0] + d[0], p[1] + d[1], p[2] + d[2]);
+    light->SetConeAngle(parameters.outerCone);
+    light->SetInnerConeAngle(parameters.innerCone);
+  }
+  if (!parameters.isPositional())
   {
     const Vec3& direction = parameters.direction;
     light->SetPositional(false);
@@ -36,6 +44,9 @@ vtkSmartPointer<vtkLabLight> makeLight(const LightParameters& parameters)
     light->SetPosition(-direction[0], -direction[1], -direction[2]);
     light->SetFocalPoint(0, 0, 0);
   }
+  // VTK's shadow-map pass makes a map for every directional and spot light; it darkens
+  // by the light's ShadowAttenuation, 0 for a light that casts none.
+  light->SetShadowAttenuation(parameters.shadows ? 1.0 : 0.0);
   if (parameters.followCamera)
   {
     light->SetLightTypeToCameraLight(); // the same numbers, read in camera coordinates

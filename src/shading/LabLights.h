@@ -14,6 +14,7 @@ namespace lablight
 /// them as #defines); more are dropped with one warning.
 constexpr int maxDirectionalLights = 8;
 constexpr int maxPointLights = 32;
+constexpr int maxSpotLights = 8;
 
 /// The light the parameters describe: world space, or camera space when it follows the
 /// camera (VTK's camera light); a point light's range picks its Ogre3D row.

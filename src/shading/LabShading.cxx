@@ -5,7 +5,12 @@
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
 #include <vtkNew.h>
+#include <vtkRenderPassCollection.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
+#include <vtkSequencePass.h>
+#include <vtkShadowMapBakerPass.h>
+#include <vtkShadowMapPass.h>
 
 #include <cstring>
 #include <map>
@@ -86,6 +91,30 @@ bool applyLabShading(vtkActor* actor, ShadingModel model)
     actor->SetMapper(labReplacement(plain, model));
   }
   return plain != nullptr;
+}
+
+void setShadows(vtkRenderer* renderer, bool on, int resolution)
+{
+  auto* renderSteps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
+  if (!on)
+  {
+    renderer->SetPass(nullptr);
+    return;
+  }
+  if (!renderSteps)
+  {
+    vtkNew<vtkRenderStepsPass> steps;
+    renderer->SetPass(steps);
+    renderSteps = steps;
+  }
+  vtkNew<vtkShadowMapPass> shadows;
+  shadows->GetShadowMapBakerPass()->SetResolution(resolution);
+  vtkNew<vtkRenderPassCollection> passes;
+  passes->AddItem(shadows->GetShadowMapBakerPass());
+  passes->AddItem(shadows);
+  vtkNew<vtkSequencePass> opaque;
+  opaque->SetPasses(passes);
+  renderSteps->SetOpaquePass(opaque);
 }
 
 void forEachActor(vtkRenderer* renderer, const std::function<void(vtkActor*)>& visit)

@@ -29,6 +29,13 @@ bool applyLabShading(vtkActor* actor, ShadingModel model = ShadingModel::BlinnPh
 /// fragment shader replacements give way to the lab's. Attaching again switches the model.
 bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model = ShadingModel::BlinnPhong);
 
+/// Draws shadows for the renderer's directional and spot lights whose ShadowAttenuation is
+/// above 0 (makeLight gives 1 to lights with `shadows`): VTK's shadow-map pass, with maps of
+/// `resolution` texels a side, in place of the renderer's opaque pass; its other steps
+/// (translucency, overlays) stay. The lab's code takes the maps' factors (a hidden fragment
+/// keeps the light's ambient term). Off: the renderer's default passes again.
+void setShadows(vtkRenderer* renderer, bool on, int resolution = 2048);
+
 /// Calls `visit` with each actor of the renderer, in the renderer's order.
 void forEachActor(vtkRenderer* renderer, const std::function<void(vtkActor*)>& visit);
 

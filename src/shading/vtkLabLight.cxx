@@ -1,5 +1,7 @@
 #include "vtkLabLight.h"
 
+#include <algorithm>
+
 #include "LabLightParameters.h"
 
 #include <vtkObjectFactory.h>
@@ -17,6 +19,7 @@ void vtkLabLight::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "AmbientStrength: " << this->AmbientStrength << "\n";
   os << indent << "SpecularStrength: " << this->SpecularStrength << "\n";
+  os << indent << "InnerConeAngle: " << this->InnerConeAngle << "\n";
 }
 
 double vtkLabLight::AmbientStrengthOf(vtkLight* light)
@@ -31,11 +34,19 @@ double vtkLabLight::SpecularStrengthOf(vtkLight* light)
   return lab ? lab->GetSpecularStrength() : lablight::defaultSpecularStrength;
 }
 
+double vtkLabLight::InnerConeAngleOf(vtkLight* light)
+{
+  auto* lab = vtkLabLight::SafeDownCast(light);
+  const double cone = light->GetConeAngle();
+  return lab && lab->GetInnerConeAngle() >= 0 ? std::min(lab->GetInnerConeAngle(), cone) : cone;
+}
+
 vtkLight* vtkLabLight::ShallowClone()
 {
   vtkLabLight* clone = vtkLabLight::New();
   clone->DeepCopy(this);
   clone->AmbientStrength = this->AmbientStrength;
   clone->SpecularStrength = this->SpecularStrength;
+  clone->InnerConeAngle = this->InnerConeAngle;
   return clone;
 }

@@ -7,7 +7,10 @@
 //   directional        = not Positional; travels from Position towards FocalPoint
 //   point light        = Positional with ConeAngle >= 90, attenuated by AttenuationValues
 //                        (Kc, Kl, Kq) over the eye-space distance
-//   switched off       = ignored; spot lights (cone < 90) are not in the lab and are ignored
+//   spot light         = Positional with ConeAngle < 90: the outer cone; InnerConeAngle here
+//                        the inner one (a plain vtkLight's is its ConeAngle: a hard edge);
+//                        its axis from Position towards FocalPoint; VTK's Exponent is unused
+//   switched off       = ignored
 // AmbientColor and SpecularColor of vtkLight are not used.
 #ifndef vtkLabLight_h
 #define vtkLabLight_h
@@ -26,10 +29,15 @@ public:
   vtkGetMacro(AmbientStrength, double);
   vtkSetClampMacro(SpecularStrength, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SpecularStrength, double);
+  /// A spot light's inner cone in degrees; negative (the default): its ConeAngle.
+  vtkSetMacro(InnerConeAngle, double);
+  vtkGetMacro(InnerConeAngle, double);
 
   /// The strengths of any vtkLight: a vtkLabLight's own, the defaults for others.
   static double AmbientStrengthOf(vtkLight* light);
   static double SpecularStrengthOf(vtkLight* light);
+  /// A spot light's inner cone: a vtkLabLight's own, at most its ConeAngle; else ConeAngle.
+  static double InnerConeAngleOf(vtkLight* light);
 
   vtkLight* ShallowClone() override;
 
@@ -39,6 +47,7 @@ protected:
 
   double AmbientStrength;
   double SpecularStrength;
+  double InnerConeAngle = -1;
 
 private:
   vtkLabLight(const vtkLabLight&) = delete;

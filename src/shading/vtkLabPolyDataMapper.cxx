@@ -101,7 +101,7 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
 
   fs = shaders[vtkShader::Fragment]->GetSource();
   std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);
-  if (rig.directional.empty() && rig.point.empty() && actor->GetProperty()->GetLighting())
+  if (rig.empty() && actor->GetProperty()->GetLighting())
   {
     replacements.push_back(lablight::noLightReplacement());
   }

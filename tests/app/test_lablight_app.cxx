@@ -110,8 +110,7 @@ TEST(App, BadOptionsAreOneLineAndExitTwo)
   expectFailure({ "--background", "red" }, 2, "--background: expected three numbers X,Y,Z, got 'red'");
   expectFailure(
     { "--light", "point:1,2" }, 2, "--light 'point:1,2': position: expected three numbers X,Y,Z, got '1,2'");
-  expectFailure(
-    { "--light", "spot:0,0,0" }, 2, "--light 'spot:0,0,0': unknown light type 'spot' (expected dir or point)");
+  expectFailure({ "--light", "spot:0,0,0" }, 2, "--light 'spot:0,0,0': a spot light needs dir=DX,DY,DZ");
   expectFailure({ "--camera-position", "1,2" }, 2, "--camera-position: expected three numbers X,Y,Z, got '1,2'");
   expectFailure({ "--camera-view-up", "0,0,0" }, 2, "--camera-view-up: a direction cannot be zero");
   expectFailure({ "--camera-position", "0,10,0", "--camera-focal-point", "0,0,0", "--camera-view-up", "0,2,0" }, 2,

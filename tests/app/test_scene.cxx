@@ -118,8 +118,14 @@ TEST_F(SceneFile, EveryMistakeNamesTheFileAndTheKeyPath)
       "lights[1].rnage: unknown key" },
     { R"({"lihgts": []})", "lihgts: unknown key" },
     { R"({"lights": [{"type": "directional", "direction": [0,-1,0], "range": 5}]})", "lights[0].range: unknown key" },
-    { R"({"lights": [{"type": "spot", "position": [0,0,0]}]})",
-      "lights[0].type: unknown value 'spot' (expected directional, point)" },
+    { R"({"lights": [{"type": "torch", "position": [0,0,0]}]})",
+      "lights[0].type: unknown value 'torch' (expected directional, point, spot)" },
+    { R"({"lights": [{"type": "spot", "position": [0,0,0]}]})", "lights[0].direction: missing key" },
+    { R"({"lights": [{"type": "spot", "position": [0,0,0], "direction": [0,-1,0], "inner_cone": 30, "outer_cone": 20}]})",
+      "lights[0].inner_cone: the inner cone 30 is wider than the outer 20" },
+    { R"({"lights": [{"type": "spot", "position": [0,0,0], "direction": [0,-1,0], "outer_cone": 90}]})",
+      "lights[0].outer_cone: 90 is out of range [0.001, 89.9]" },
+    { R"({"lights": [{"type": "point", "position": [0,0,0], "shadows": true}]})", "lights[0].shadows: unknown key" },
     { R"({"lights": [{"position": [0,0,0]}]})", "lights[0].type: missing key" },
     { R"({"lights": [{"type": "point"}]})", "lights[0].position: missing key" },
     { R"({"lights": [{"type": "point", "position": [0,0]}]})", "lights[0].position: expected 3 numbers, got 2" },
@@ -220,11 +226,46 @@ TEST(LightOption, ReadsBothKinds)
   EXPECT_EQ(custom.attenuation, (lablight::Attenuation{ 1, 0.09, 0.032 }));
 }
 
+TEST(LightOption, ReadsSpotLights)
+{
+  const LightParameters spot = lablight::parseLightOption("spot:0,4,2:dir=0,-1,-0.4:cone=15,25:range=50");
+  EXPECT_EQ(spot.type, LightParameters::Type::Spot);
+  EXPECT_EQ(spot.position, (lablight::Vec3{ 0, 4, 2 }));
+  EXPECT_EQ(spot.direction, (lablight::Vec3{ 0, -1, -0.4 }));
+  EXPECT_EQ(spot.innerCone, 15);
+  EXPECT_EQ(spot.outerCone, 25);
+  EXPECT_EQ(*spot.range, 50);
+  const LightParameters soft = lablight::parseLightOption("spot:0,0,0:dir=0,0,-1");
+  EXPECT_EQ(soft.innerCone, lablight::defaultInnerCone);
+  EXPECT_EQ(soft.outerCone, lablight::defaultOuterCone);
+}
+
+TEST_F(SceneFile, ReadsSpotLightsAndShadows)
+{
+  const lablight::Scene scene =
+    this->load(R"({"lights": [{"type": "spot", "position": [1, 2, 3], "direction": [0, -1, 0], "inner_cone": 10,
+    "outer_cone": 20, "attenuation": [1, 0.09, 0.032], "shadows": true},
+    {"type": "directional", "direction": [0, -1, 0], "shadows": true}]})");
+  ASSERT_TRUE(scene.lights && scene.lights->size() == 2);
+  const LightParameters& spot = (*scene.lights)[0];
+  EXPECT_TRUE(spot.isSpot() && spot.shadows);
+  EXPECT_EQ(spot.position, (lablight::Vec3{ 1, 2, 3 }));
+  EXPECT_EQ(spot.innerCone, 10);
+  EXPECT_EQ(spot.outerCone, 20);
+  EXPECT_EQ(spot.attenuation, (lablight::Attenuation{ 1, 0.09, 0.032 }));
+  EXPECT_TRUE((*scene.lights)[1].shadows);
+}
+
 TEST(LightOption, EveryMistakeGetsItsLine)
 {
   const std::vector<std::pair<std::string, std::string>> cases = {
-    { "spot:0,0,0", "unknown light type 'spot' (expected dir or point)" },
-    { "point", "expected dir:DX,DY,DZ or point:X,Y,Z, then :key=value options" },
+    { "torch:0,0,0", "unknown light type 'torch' (expected dir, point or spot)" },
+    { "spot:0,0,0", "a spot light needs dir=DX,DY,DZ" },
+    { "spot:0,0,0:dir=0,-1,0:cone=30,20", "cone: the inner cone 30 is wider than the outer 20" },
+    { "spot:0,0,0:dir=0,-1,0:cone=20", "cone: expected two numbers INNER,OUTER, got '20'" },
+    { "spot:0,0,0:dir=0,0,0", "dir: a direction cannot be zero" },
+    { "point:0,0,0:dir=0,-1,0", "unknown key 'dir' for a point light" },
+    { "point", "expected dir:DX,DY,DZ, point:X,Y,Z or spot:X,Y,Z, then :key=value options" },
     { "point:1,2", "position: expected three numbers X,Y,Z, got '1,2'" },
     { "dir:0,0,0", "direction: a direction cannot be zero" },
     { "dir:0,-1,0:range=5", "unknown key 'range' for a directional light" },

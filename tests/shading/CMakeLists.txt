@@ -18,7 +18,7 @@ lablight_add_backend_test(test_attached_shading)
 # The conformance suite: VTK's rendering features under the lab's shading, against VTK's own.
 add_library(LabFeatureScene STATIC LabFeatureScene.cxx)
 target_link_libraries(LabFeatureScene PUBLIC LabLightingReference LabTestSupport LabLight::Shading GTest::gtest)
-foreach(suite test_vtk_features test_vtk_passes)
+foreach(suite test_vtk_features test_vtk_passes test_beyond_lab)
   lablight_add_test_program(${suite} ${suite}.cxx)
   target_link_libraries(${suite} PRIVATE LabFeatureScene)
   lablight_add_backend_test(${suite})

@@ -148,7 +148,9 @@ TEST(VtkPasses, ShadowMapsLeaveTheAmbientTerm)
     return [shadows](vtkRenderer* r)
     {
       boxOnFloor(r);
-      r->AddLight(lablight::makeDirectionalLight({ 0.8, -1, 0 })); // the shadow falls to +x
+      lablight::LightParameters light = lablight::directionalLight({ 0.8, -1, 0 }); // the shadow falls to +x
+      light.shadows = true;
+      r->AddLight(lablight::makeLight(light));
       if (shadows)
       {
         shadowPasses(r);
@@ -177,6 +179,21 @@ TEST(VtkPasses, ShadowMapsLeaveTheAmbientTerm)
       EXPECT_GT(ambientOnly, 100) << labtest::shadingName(shading) << ": well inside, only the ambient term";
     }
   }
+  // A light with shadows off (ShadowAttenuation 0) casts none, with the pass in place.
+  const Image withPass = render(Shading::Lab,
+    [](vtkRenderer* r)
+    {
+      boxOnFloor(r);
+      r->AddLight(lablight::makeDirectionalLight({ 0.8, -1, 0 }));
+      shadowPasses(r);
+    });
+  const Image withoutPass = render(Shading::Lab,
+    [](vtkRenderer* r)
+    {
+      boxOnFloor(r);
+      r->AddLight(lablight::makeDirectionalLight({ 0.8, -1, 0 }));
+    });
+  EXPECT_LE(labtest::maxChannelDifference(withPass, withoutPass), 1);
 }
 
 // vtkLightingMapPass: its normals are VTK's exactly; its luminance is VTK's encoding of the

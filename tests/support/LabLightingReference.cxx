@@ -12,9 +12,10 @@ glm::dvec3 glmOf(const lablight::Vec3& v)
   return { v[0], v[1], v[2] };
 }
 
-// One light's term before attenuation: (a + max(N.L, 0)) * base + s * k * spec, times C.
+// One light's term before attenuation: (a + I * max(N.L, 0)) * base + I * s * k * spec, times
+// C, with I the spot's cone (1 for other lights).
 glm::dvec3 term(const glm::dvec3& l, const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& colour, double ambient,
-  double specular, const Material& material, Model model)
+  double specular, const Material& material, Model model, double cone = 1.0)
 {
   const double shininess = std::clamp(material.ns, 1.0, 1000.0);
   double cosine = 0.0;
@@ -29,7 +30,20 @@ glm::dvec3 term(const glm::dvec3& l, const glm::dvec3& n, const glm::dvec3& v, c
   }
   const double k = std::pow(std::max(cosine, 0.0), shininess);
   const double diffuse = std::max(glm::dot(n, l), 0.0);
-  return colour * ((ambient + diffuse) * material.base + specular * k * material.spec);
+  return colour * ((ambient + cone * diffuse) * material.base + cone * specular * k * material.spec);
+}
+
+double attenuation(const lablight::Attenuation& k, double d)
+{
+  return 1.0 / (k.constant + k.linear * d + k.quadratic * d * d);
+}
+
+// lab8-lighting.md, Spot light: I = clamp((theta - cos(outer)) / (cos(inner) - cos(outer)), 0, 1).
+double cone(const lablight::LightParameters& light, const glm::dvec3& l)
+{
+  const double theta = glm::dot(-l, glm::normalize(glmOf(light.direction)));
+  const double inner = std::cos(glm::radians(light.innerCone)), outer = std::cos(glm::radians(light.outerCone));
+  return inner > outer ? std::clamp((theta - outer) / (inner - outer), 0.0, 1.0) : (theta >= outer ? 1.0 : 0.0);
 }
 }
 
@@ -47,9 +61,16 @@ glm::dvec3 shade(const glm::dvec3& p, const glm::dvec3& n, const Material& mater
     const glm::dvec3 q = glmOf(light.position);
     const double d = glm::length(q - p);
     const glm::dvec3 l = (q - p) / d;
-    const lablight::Attenuation& k = light.attenuation;
-    const double att = 1.0 / (k.constant + k.linear * d + k.quadratic * d * d);
-    colour += att * term(l, n, v, glmOf(light.colour), light.ambient, light.specular, material, model);
+    colour += attenuation(light.attenuation, d) *
+      term(l, n, v, glmOf(light.colour), light.ambient, light.specular, material, model);
+  }
+  for (const lablight::LightParameters& light : lights.spot)
+  {
+    const glm::dvec3 q = glmOf(light.position);
+    const double d = glm::length(q - p);
+    const glm::dvec3 l = (q - p) / d;
+    colour += attenuation(light.attenuation, d) *
+      term(l, n, v, glmOf(light.colour), light.ambient, light.specular, material, model, cone(light, l));
   }
   return glm::min(colour, glm::dvec3(1.0));
 }

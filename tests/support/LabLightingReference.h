@@ -30,6 +30,7 @@ struct Lights
 {
   std::vector<lablight::LightParameters> directional;
   std::vector<lablight::LightParameters> point;
+  std::vector<lablight::LightParameters> spot;
 };
 
 /// The colour of a fragment at eye-space point p with unit normal n, each channel in [0, 1].

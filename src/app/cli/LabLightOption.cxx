@@ -22,16 +22,20 @@ LightParameters parseLightOption(const std::string& text)
   }
   if (parts.size() < 2)
   {
-    fail("expected dir:DX,DY,DZ or point:X,Y,Z, then :key=value options");
+    fail("expected dir:DX,DY,DZ, point:X,Y,Z or spot:X,Y,Z, then :key=value options");
   }
   LightParameters light;
   if (parts[0] == "point")
   {
     light.type = LightParameters::Type::Point;
   }
+  else if (parts[0] == "spot")
+  {
+    light.type = LightParameters::Type::Spot;
+  }
   else if (parts[0] != "dir")
   {
-    fail("unknown light type '" + parts[0] + "' (expected dir or point)");
+    fail("unknown light type '" + parts[0] + "' (expected dir, point or spot)");
   }
   // Three numbers, each in `bounds`: the scene file's ranges (LabValueRanges.h).
   const auto vec3 = [&](const std::string& value, const std::string& what, ValueRange bounds)
@@ -63,7 +67,7 @@ LightParameters parseLightOption(const std::string& text)
     }
     return (*number)[0];
   };
-  if (light.isPoint())
+  if (light.isPositional())
   {
     light.position = vec3(parts[1], "position", range::coordinate);
   }
@@ -76,6 +80,7 @@ LightParameters parseLightOption(const std::string& text)
     }
   }
   bool attenuationGiven = false;
+  bool axisGiven = false;
   for (size_t i = 2; i < parts.size(); ++i)
   {
     const size_t equals = parts[i].find('=');
@@ -97,7 +102,30 @@ LightParameters parseLightOption(const std::string& text)
     {
       light.specular = scalar(value, "specular", range::strength);
     }
-    else if (light.isPoint() && (key == "range" || key == "att"))
+    else if (light.isSpot() && key == "dir")
+    {
+      light.direction = vec3(value, "dir", range::coordinate);
+      if (std::string why = directionProblem(light.direction); !why.empty())
+      {
+        fail("dir: " + why);
+      }
+      axisGiven = true;
+    }
+    else if (light.isSpot() && key == "cone")
+    {
+      auto cones = parseNumbers(value, 2);
+      if (!cones)
+      {
+        fail("cone: expected two numbers INNER,OUTER, got '" + value + "'");
+      }
+      light.innerCone = (*cones)[0];
+      light.outerCone = (*cones)[1];
+      if (std::string why = coneProblem(light.innerCone, light.outerCone); !why.empty())
+      {
+        fail("cone: " + why);
+      }
+    }
+    else if (light.isPositional() && (key == "range" || key == "att"))
     {
       if (attenuationGiven)
       {
@@ -120,8 +148,16 @@ LightParameters parseLightOption(const std::string& text)
     }
     else
     {
-      fail("unknown key '" + key + "' for a " + (light.isPoint() ? "point" : "directional") + " light");
+      fail("unknown key '" + key + "' for a " +
+        (light.isSpot()       ? "spot"
+            : light.isPoint() ? "point"
+                              : "directional") +
+        " light");
     }
+  }
+  if (light.isSpot() && !axisGiven)
+  {
+    fail("a spot light needs dir=DX,DY,DZ");
   }
   return light;
 }

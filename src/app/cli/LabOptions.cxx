@@ -205,11 +205,13 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--backend", texts.backend, "render backend: auto, osmesa, egl or x")->capture_default_str();
   app.add_option("--shading", texts.shading, "specular model: blinn-phong or phong");
   app.add_flag("--no-maps", options.noMaps, "ignore diffuse and specular maps");
+  app.add_flag("--shadows", options.shadows, "every directional and spot light casts shadows");
   app.add_option("--background", texts.background, "background colour R,G,B in 0..1");
   app
     .add_option("--light", texts.lights,
       "replaces the scene's lights (repeatable): dir:DX,DY,DZ[:color=R,G,B][:ambient=A][:specular=S] "
-      "or point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S]")
+      "or point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S] "
+      "or spot:X,Y,Z:dir=DX,DY,DZ[:cone=INNER,OUTER][:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S]")
     ->allow_extra_args(false) // one value per --light, so that files may follow
     ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--camera-position", texts.cameraPosition, "camera position X,Y,Z");

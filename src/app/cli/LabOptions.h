@@ -24,6 +24,7 @@ struct Options
   Backend backend = Backend::Auto;
   std::optional<ShadingModel> shading; // over the scene's
   bool noMaps = false;
+  bool shadows = false; // every directional and spot light casts shadows
   std::optional<Vec3> background;
   std::vector<LightParameters> lights; // given: they replace the scene's
   CameraSpec camera;                   // each part given replaces the scene's

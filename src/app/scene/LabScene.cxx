@@ -182,12 +182,38 @@ private:
 LightParameters readLight(const Checked& node)
 {
   LightParameters light;
-  node.onlyKeys(
-    { "type", "direction", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera" });
-  if (node.at("type").oneOf({ "directional", "point" }) == "point")
+  node.onlyKeys({ "type", "direction", "position", "color", "ambient", "specular", "range", "attenuation",
+    "follow_camera", "inner_cone", "outer_cone", "shadows" });
+  const std::string type = node.at("type").oneOf({ "directional", "point", "spot" });
+  if (type == "directional")
   {
-    node.onlyKeys({ "type", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera" });
-    light.type = LightParameters::Type::Point;
+    node.onlyKeys({ "type", "direction", "color", "ambient", "specular", "follow_camera", "shadows" });
+    light.direction = node.at("direction").direction();
+  }
+  else
+  {
+    if (type == "point")
+    {
+      node.onlyKeys({ "type", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera" });
+      light.type = LightParameters::Type::Point;
+    }
+    else
+    {
+      light.type = LightParameters::Type::Spot;
+      light.direction = node.at("direction").direction();
+      if (node.has("inner_cone"))
+      {
+        light.innerCone = node.at("inner_cone").number(range::cone);
+      }
+      if (node.has("outer_cone"))
+      {
+        light.outerCone = node.at("outer_cone").number(range::cone);
+      }
+      if (std::string why = coneProblem(light.innerCone, light.outerCone); !why.empty())
+      {
+        node.at(node.has("inner_cone") ? "inner_cone" : "outer_cone").fail(why);
+      }
+    }
     light.position = node.at("position").vec3(range::coordinate);
     if (node.has("range") && node.has("attenuation"))
     {
@@ -207,11 +233,6 @@ LightParameters readLight(const Checked& node)
       }
     }
   }
-  else
-  {
-    node.onlyKeys({ "type", "direction", "color", "ambient", "specular", "follow_camera" });
-    light.direction = node.at("direction").direction();
-  }
   if (node.has("color"))
   {
     light.colour = node.at("color").vec3(range::lightColour);
@@ -227,6 +248,10 @@ LightParameters readLight(const Checked& node)
   if (node.has("follow_camera"))
   {
     light.followCamera = node.at("follow_camera").boolean();
+  }
+  if (node.has("shadows"))
+  {
+    light.shadows = node.at("shadows").boolean();
   }
   return light;
 }

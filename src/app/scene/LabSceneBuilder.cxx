@@ -220,6 +220,9 @@ vtkSmartPointer<vtkActor> marker(const LightParameters& light, double radius)
   actor->GetProperty()->SetColor(light.colour[0] / brightest, light.colour[1] / brightest, light.colour[2] / brightest);
   actor->SetPosition(light.position[0], light.position[1], light.position[2]);
   actor->SetPickable(false);
+  // Drawn in VTK's translucent pass, which shadow maps do not see: a marker around its light
+  // would shadow the whole scene, and VTK's shadow code does not compile for unlit actors.
+  actor->ForceTranslucentOn();
   return actor;
 }
 }
@@ -268,12 +271,15 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
   {
     built.lights.push_back(makeLight(spec));
     renderer->AddLight(built.lights.back());
-    const bool placed = spec.isPoint() && !spec.followCamera;
+    const bool placed = spec.isPositional() && !spec.followCamera;
     built.markers.push_back(placed ? marker(spec, 0.004 * built.size) : nullptr);
   }
   built.model = scene.shading.value_or(ShadingModel::BlinnPhong);
   built.maps = maps;
   applyLabShading(renderer, built.model);
+  built.shadows =
+    std::any_of(built.specs.begin(), built.specs.end(), [](const LightParameters& l) { return l.shadows; });
+  setShadows(renderer, built.shadows);
   forEachLabMapper(renderer, [maps](vtkLabPolyDataMapper* mapper) { mapper->SetUseMaps(maps); });
   for (vtkActor* markerActor : built.markers)
   {

@@ -26,6 +26,7 @@ struct BuiltScene
   double size = 1;                                // the diagonal of the objects' bounds
   ShadingModel model = ShadingModel::BlinnPhong;  // the lab shading's model
   bool maps = true;                               // whether diffuse and specular maps apply
+  bool shadows = false;                           // whether shadow maps are drawn
 };
 
 /// How far the scene has loaded: models placed out of all to place.

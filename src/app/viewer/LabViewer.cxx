@@ -62,7 +62,7 @@ LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera)
 {
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
-    this->Rows.push_back(this->Scene.specs[i].isPoint() ? rowOf(this->Scene.lights[i]) : -1);
+    this->Rows.push_back(this->Scene.specs[i].isPositional() ? rowOf(this->Scene.lights[i]) : -1);
   }
   this->selectNextPointLight();
 }
@@ -78,6 +78,21 @@ void LabViewer::setMaps(bool on)
 {
   this->Maps = on;
   forEachLabMapper(this->Renderer, [on](vtkLabPolyDataMapper* mapper) { mapper->SetUseMaps(on); });
+  this->refresh();
+}
+
+void LabViewer::setShadows(bool on)
+{
+  this->Scene.shadows = on;
+  for (size_t i = 0; i < this->Scene.lights.size(); ++i)
+  {
+    // Lights that cast none when the scene turns shadows on: all but point lights do here.
+    if (!this->Scene.specs[i].isPoint())
+    {
+      this->Scene.lights[i]->SetShadowAttenuation(on ? 1.0 : 0.0);
+    }
+  }
+  lablight::setShadows(this->Renderer, on);
   this->refresh();
 }
 
@@ -107,7 +122,7 @@ void LabViewer::selectNextPointLight()
   for (int step = 1; step <= count; ++step)
   {
     const int candidate = (this->Selected + step + count) % count;
-    if (this->Scene.specs[candidate].isPoint())
+    if (this->Scene.specs[candidate].isPositional())
     {
       this->Selected = candidate;
       break;
@@ -126,6 +141,11 @@ void LabViewer::moveSelectedLight(double dx, double dy, double dz)
   vtkLight* light = this->Scene.lights[this->Selected];
   double* p = light->GetPosition();
   light->SetPosition(p[0] + dx * step, p[1] + dy * step, p[2] + dz * step);
+  if (this->Scene.specs[this->Selected].isSpot())
+  {
+    double* f = light->GetFocalPoint(); // its axis stays as it was
+    light->SetFocalPoint(f[0] + dx * step, f[1] + dy * step, f[2] + dz * step);
+  }
   if (vtkActor* marker = this->Scene.markers[this->Selected])
   {
     marker->SetPosition(light->GetPosition());
@@ -190,15 +210,18 @@ std::string LabViewer::saveScreenshot()
 std::string LabViewer::legend() const
 {
   std::ostringstream text;
-  text << shadingModelName(this->Model) << ", maps " << (this->Maps ? "on" : "off");
+  text << shadingModelName(this->Model) << ", maps " << (this->Maps ? "on" : "off")
+       << (this->Scene.shadows ? ", shadows" : "");
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
     const LightParameters& spec = this->Scene.specs[i];
     text << "\n"
          << (static_cast<int>(i) == this->Selected ? '>' : ' ') << (i + 1) << ' '
-         << (spec.isPoint() ? "point" : "directional") << (spec.followCamera ? " (camera)" : "")
-         << (this->lightOn(i) ? "" : " off");
-    if (spec.isPoint())
+         << (spec.isSpot()       ? "spot"
+                : spec.isPoint() ? "point"
+                                 : "directional")
+         << (spec.followCamera ? " (camera)" : "") << (this->lightOn(i) ? "" : " off");
+    if (spec.isPositional())
     {
       const int row = this->Rows[i];
       if (row >= 0)
@@ -222,7 +245,8 @@ const char* LabViewer::keyHelp()
   return "B        Blinn-Phong / Phong\n"
          "M        maps on / off\n"
          "1-9      light i on / off\n"
-         "Tab      select the next point light\n"
+         "D        shadows on / off\n"
+         "Tab      select the next point or spot light\n"
          "arrows   move it in X and Z\n"
          "PgUp/Dn  move it in Y\n"
          "+ / -    its Ogre3D range row\n"

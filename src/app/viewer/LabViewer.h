@@ -25,12 +25,15 @@ public:
   void setShading(ShadingModel model);
   bool maps() const { return this->Maps; }
   void setMaps(bool on);
+  /// Shadows of every directional and spot light, or none.
+  bool shadows() const { return this->Scene.shadows; }
+  void setShadows(bool on);
 
   size_t lightCount() const { return this->Scene.lights.size(); }
   bool lightOn(size_t index) const;
   void toggleLight(size_t index); // no such light: nothing happens
 
-  /// The selected point light's index among all lights, or -1 when there is none.
+  /// The selected point or spot light's index among all lights, or -1 when there is none.
   int selectedLight() const { return this->Selected; }
   void selectNextPointLight();
   /// Moves the selected point light by `steps` (each 2% of the scene's size) along X, Y, Z.

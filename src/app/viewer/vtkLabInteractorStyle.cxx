@@ -45,6 +45,10 @@ std::function<void()> vtkLabInteractorStyle::ActionFor(const std::string& key)
   {
     return [&viewer] { viewer.setMaps(!viewer.maps()); };
   }
+  if (key == "d")
+  {
+    return [&viewer] { viewer.setShadows(!viewer.shadows()); };
+  }
   if (key.size() == 1 && key[0] >= '1' && key[0] <= '9')
   {
     return [&viewer, key] { viewer.toggleLight(static_cast<size_t>(key[0] - '1')); };

@@ -58,7 +58,7 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
 {
   static std::atomic<bool> tooManyDirectional{ false };
   static std::atomic<bool> tooManyPoint{ false };
-  static std::atomic<bool> spotIgnored{ false };
+  static std::atomic<bool> tooManySpot{ false };
 
   LightRig rig;
   // Headlights and camera lights were moved to follow the camera before the props render,
@@ -94,24 +94,31 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
         directionalLight(transformed(view, direction, 0.0), colourOf(light), ambient, specular));
       rig.directionalSlots.push_back(slot);
     }
-    else if (light->GetConeAngle() >= 90.0)
+    else
     {
-      if (int(rig.point.size()) == maxPointLights)
+      const bool spot = light->GetConeAngle() < 90.0;
+      auto& lights = spot ? rig.spot : rig.point;
+      const int most = spot ? maxSpotLights : maxPointLights;
+      if (int(lights.size()) == most)
       {
-        warnOnce(tooManyPoint,
-          "lab shading: more point lights than the shader's " + std::to_string(maxPointLights) +
-            "; only the first ones are used");
+        warnOnce(spot ? tooManySpot : tooManyPoint,
+          std::string("lab shading: more ") + (spot ? "spot" : "point") + " lights than the shader's " +
+            std::to_string(most) + "; only the first ones are used");
         continue;
       }
       const double* att = light->GetAttenuationValues();
-      rig.point.push_back(
-        pointLight(transformed(view, position, 1.0), { att[0], att[1], att[2] }, colourOf(light), ambient, specular));
-    }
-    else
-    {
-      warnOnce(spotIgnored,
-        "lab shading: spot lights (positional, cone angle < 90) are not "
-        "part of the lab's model and are ignored");
+      LightParameters eye =
+        pointLight(transformed(view, position, 1.0), { att[0], att[1], att[2] }, colourOf(light), ambient, specular);
+      if (spot)
+      {
+        double focal[3];
+        light->GetTransformedFocalPoint(focal);
+        const double axis[3] = { focal[0] - position[0], focal[1] - position[1], focal[2] - position[2] };
+        eye = spotLight(eye.position, transformed(view, axis, 0.0), vtkLabLight::InnerConeAngleOf(light),
+          light->GetConeAngle(), eye.attenuation, eye.colour, ambient, specular);
+        rig.spotSlots.push_back(slot);
+      }
+      lights.push_back(eye);
     }
   }
   return rig;

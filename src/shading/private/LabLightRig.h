@@ -16,19 +16,22 @@ struct LightRig
 {
   std::vector<LightParameters> directional;
   std::vector<LightParameters> point;
-  /// Each directional light's place among the renderer's lights (vtkShadowMapPass's index).
+  std::vector<LightParameters> spot;
+  /// Each directional and spot light's place among the renderer's lights (vtkShadowMapPass's index).
   std::vector<int> directionalSlots;
+  std::vector<int> spotSlots;
 
+  bool empty() const { return directional.empty() && point.empty() && spot.empty(); }
   /// What the shader's code depends on: the counts and the slots.
   bool sameShaderAs(const LightRig& other) const
   {
-    return directional.size() == other.directional.size() && point.size() == other.point.size() &&
-      directionalSlots == other.directionalSlots;
+    return point.size() == other.point.size() && directionalSlots == other.directionalSlots &&
+      spotSlots == other.spotSlots;
   }
 };
 
-/// The renderer's switched-on lights for its active camera, the first maxDirectionalLights
-/// and maxPointLights of each kind; more, or spot lights, give one warning per process.
+/// The renderer's switched-on lights for its active camera, the first maxDirectionalLights,
+/// maxPointLights and maxSpotLights of each kind; more give one warning per process.
 /// A plain vtkLight's ambient strength is the lab's divided among the plain vtkLights that
 /// are on, so that a vtkLightKit's five lights give the ambient of one.
 LightRig eyeSpaceLights(vtkRenderer* renderer);

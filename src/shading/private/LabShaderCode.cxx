@@ -6,6 +6,7 @@
 #include "vtkLabShading.h"
 
 #include <vtkActor.h>
+#include <vtkMath.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkProperty.h>
@@ -14,6 +15,7 @@
 #include <vtkTransform.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace lablight
 {
@@ -71,10 +73,11 @@ std::array<float, 3> floats(const Vec3& v)
 std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, const LightRig& rig, bool declareUniforms)
 {
   std::string code = "#define LAB_MAX_DIR_LIGHTS " + std::to_string(maxDirectionalLights) +
-    "\n#define LAB_MAX_POINT_LIGHTS " + std::to_string(maxPointLights) + "\n#define LAB_DIR_LIGHTS " +
-    std::to_string(rig.directional.size()) + "\n#define LAB_POINT_LIGHTS " + std::to_string(rig.point.size()) +
-    "\n#define LAB_PHONG " + (model == ShadingModel::Phong ? "1" : "0") + "\n#define LAB_DECLARE_UNIFORMS " +
-    (declareUniforms ? "1" : "0") + "\n";
+    "\n#define LAB_MAX_POINT_LIGHTS " + std::to_string(maxPointLights) + "\n#define LAB_MAX_SPOT_LIGHTS " +
+    std::to_string(maxSpotLights) + "\n#define LAB_DIR_LIGHTS " + std::to_string(rig.directional.size()) +
+    "\n#define LAB_POINT_LIGHTS " + std::to_string(rig.point.size()) + "\n#define LAB_SPOT_LIGHTS " +
+    std::to_string(rig.spot.size()) + "\n#define LAB_PHONG " + (model == ShadingModel::Phong ? "1" : "0") +
+    "\n#define LAB_DECLARE_UNIFORMS " + (declareUniforms ? "1" : "0") + "\n";
   if (!maps.diffuse.empty())
   {
     code += "#define LAB_DIFFUSE_MAP " + maps.diffuse + "\n";
@@ -88,18 +91,24 @@ std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, const 
 
 std::vector<Replacement> labReplacements(const LightRig& rig)
 {
-  // Each directional light's share from the shadow-map pass, where it made one.
-  std::string implementation = "\n#define LAB_LIT 1\n  float labDirLit[LAB_MAX_DIR_LIGHTS];\n";
+  // Each directional and spot light's share from the shadow-map pass, where it made one.
+  std::string implementation = "\n#define LAB_LIT 1\n  float labDirLit[LAB_MAX_DIR_LIGHTS];\n"
+                               "  float labSpotLit[LAB_MAX_SPOT_LIGHTS];\n";
   std::vector<Replacement> replacements;
-  for (size_t i = 0; i < rig.directional.size(); ++i)
+  const auto shadowed = [&](const char* array, const std::vector<int>& slots)
   {
-    const std::string slot = std::to_string(rig.directionalSlots[i]);
-    const std::string light = "labDirLit[" + std::to_string(i) + "]";
-    implementation +=
-      "  " + light + " = 1.0;\n#ifdef LAB_SHADOW_" + slot + "\n  " + light + " = factor" + slot + ".r;\n#endif\n";
-    replacements.emplace_back(shadowFactor(rig.directionalSlots[i]),
-      "\n#define LAB_SHADOW_" + slot + " 1\n" + shadowFactor(rig.directionalSlots[i]));
-  }
+    for (size_t i = 0; i < slots.size(); ++i)
+    {
+      const std::string slot = std::to_string(slots[i]);
+      const std::string light = std::string(array) + "[" + std::to_string(i) + "]";
+      implementation +=
+        "  " + light + " = 1.0;\n#ifdef LAB_SHADOW_" + slot + "\n  " + light + " = factor" + slot + ".r;\n#endif\n";
+      replacements.emplace_back(
+        shadowFactor(slots[i]), "\n#define LAB_SHADOW_" + slot + " 1\n" + shadowFactor(slots[i]));
+    }
+  };
+  shadowed("labDirLit", rig.directionalSlots);
+  shadowed("labSpotLit", rig.spotSlots);
   replacements.emplace_back(vtkLitColour, implementation + LabLightingImpl);
   replacements.emplace_back(vtkTextureMultiply, std::string("\n#ifndef LAB_LIT\n") + vtkTextureMultiply + "\n#endif\n");
   replacements.emplace_back(vtkEdgeColour, std::string(vtkEdgeColour) + "\n#define LAB_EDGE_COLOUR 1\n");
@@ -151,9 +160,29 @@ LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
   {
     values->resize(maxDirectionalLights);
   }
+  for (const LightParameters& light : rig.spot)
+  {
+    const Attenuation& k = light.attenuation;
+    v.spotPosition.push_back(floats(light.position));
+    v.spotDirection.push_back(floats(light.direction));
+    v.spotColour.push_back(floats(light.colour));
+    v.spotAttenuation.push_back(floats({ k.constant, k.linear, k.quadratic }));
+    v.spotAmbient.push_back(float(light.ambient));
+    v.spotSpecular.push_back(float(light.specular));
+    v.spotCosInner.push_back(float(std::cos(vtkMath::RadiansFromDegrees(light.innerCone))));
+    v.spotCosOuter.push_back(float(std::cos(vtkMath::RadiansFromDegrees(light.outerCone))));
+  }
   for (auto* values : { &v.pointPosition, &v.pointColour, &v.pointAttenuation })
   {
     values->resize(maxPointLights);
+  }
+  for (auto* values : { &v.spotPosition, &v.spotDirection, &v.spotColour, &v.spotAttenuation })
+  {
+    values->resize(maxSpotLights);
+  }
+  for (auto* values : { &v.spotAmbient, &v.spotSpecular, &v.spotCosInner, &v.spotCosOuter })
+  {
+    values->resize(maxSpotLights);
   }
   v.dirAmbient.resize(maxDirectionalLights);
   v.dirSpecular.resize(maxDirectionalLights);

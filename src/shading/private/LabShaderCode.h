@@ -60,7 +60,9 @@ bool replaceInShader(std::string& source, const std::vector<Replacement>& replac
 struct LabUniformValues
 {
   std::vector<std::array<float, 3>> dirDirection, dirColour, pointPosition, pointColour, pointAttenuation;
+  std::vector<std::array<float, 3>> spotPosition, spotDirection, spotColour, spotAttenuation;
   std::vector<float> dirAmbient, dirSpecular, pointAmbient, pointSpecular;
+  std::vector<float> spotAmbient, spotSpecular, spotCosInner, spotCosOuter;
   float shininess = 32;
   std::array<float, 16> diffuseTransform{}, specularTransform{};
 };
@@ -77,10 +79,20 @@ void setLabUniforms(Target* target, const LabUniformValues& v)
   vec3s("labPointPosition", v.pointPosition);
   vec3s("labPointColour", v.pointColour);
   vec3s("labPointAttenuation", v.pointAttenuation);
-  target->SetUniform1fv("labDirAmbient", int(v.dirAmbient.size()), v.dirAmbient.data());
-  target->SetUniform1fv("labDirSpecular", int(v.dirSpecular.size()), v.dirSpecular.data());
-  target->SetUniform1fv("labPointAmbient", int(v.pointAmbient.size()), v.pointAmbient.data());
-  target->SetUniform1fv("labPointSpecular", int(v.pointSpecular.size()), v.pointSpecular.data());
+  vec3s("labSpotPosition", v.spotPosition);
+  vec3s("labSpotDirection", v.spotDirection);
+  vec3s("labSpotColour", v.spotColour);
+  vec3s("labSpotAttenuation", v.spotAttenuation);
+  const auto floats = [target](const char* name, const std::vector<float>& values)
+  { target->SetUniform1fv(name, int(values.size()), values.data()); };
+  floats("labDirAmbient", v.dirAmbient);
+  floats("labDirSpecular", v.dirSpecular);
+  floats("labPointAmbient", v.pointAmbient);
+  floats("labPointSpecular", v.pointSpecular);
+  floats("labSpotAmbient", v.spotAmbient);
+  floats("labSpotSpecular", v.spotSpecular);
+  floats("labSpotCosInner", v.spotCosInner);
+  floats("labSpotCosOuter", v.spotCosOuter);
   target->SetUniformf("labShininess", v.shininess);
   std::array<float, 16> diffuse = v.diffuseTransform, specular = v.specularTransform;
   target->SetUniformMatrix4x4("labDiffuseTransform", diffuse.data());
