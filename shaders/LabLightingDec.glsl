@@ -1,8 +1,10 @@
 // The lab's lighting model (shared/lab8-lighting.md), declared before VTK's Light::Dec tag.
 // Twin: tests/support/LabLightingReference.cxx computes the same colour on the CPU.
 // LabShaderCode.cxx defines LAB_MAX_DIR_LIGHTS, LAB_MAX_POINT_LIGHTS, LAB_MAX_SPOT_LIGHTS,
-// the counts in use LAB_DIR_LIGHTS, LAB_POINT_LIGHTS and LAB_SPOT_LIGHTS, LAB_PHONG (0 or 1), and LAB_DECLARE_UNIFORMS when
-// the uniforms are not VTK custom uniforms (which VTK then declares itself).
+// the counts in use LAB_DIR_LIGHTS, LAB_POINT_LIGHTS and LAB_SPOT_LIGHTS, LAB_PHONG and
+// LAB_SRGB (0 or 1), and LAB_DECLARE_UNIFORMS when the uniforms are not VTK custom uniforms
+// (which VTK then declares itself); each map's sampler as LAB_DIFFUSE_MAP, LAB_SPECULAR_MAP,
+// LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one.
 // Everything here compiles on its own: VTK's shaders that the lab does not light keep it unused.
 
 #if LAB_DECLARE_UNIFORMS
@@ -25,8 +27,11 @@ uniform float labSpotSpecular[LAB_MAX_SPOT_LIGHTS];
 uniform float labSpotCosInner[LAB_MAX_SPOT_LIGHTS]; // cos of the inner and outer cones
 uniform float labSpotCosOuter[LAB_MAX_SPOT_LIGHTS];
 uniform float labShininess; // Ns as given: vtkProperty's SpecularPower stops at 128
+uniform vec3 labEmission;   // Ke
 uniform mat4 labDiffuseTransform; // each map's own -s/-o, after undoing VTK's texture transform
 uniform mat4 labSpecularTransform;
+uniform mat4 labEmissiveTransform;
+uniform mat4 labAlphaTransform;
 #endif
 
 float labAttenuation(vec3 k, float d)
@@ -71,6 +76,25 @@ float labSpotCone(vec3 L, vec3 axis, float cosInner, float cosOuter)
 {
   float theta = dot(-L, normalize(axis));
   return cosInner > cosOuter ? clamp((theta - cosOuter) / (cosInner - cosOuter), 0.0, 1.0) : step(cosOuter, theta);
+}
+
+// sRGB's transfer function, both ways; the identity in the linear colour space.
+vec3 labDecode(vec3 c)
+{
+#if LAB_SRGB
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+#else
+  return c;
+#endif
+}
+
+vec3 labEncode(vec3 c)
+{
+#if LAB_SRGB
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+#else
+  return c;
+#endif
 }
 
 vec2 labMapCoordinate(mat4 transform, vec2 tcoord)

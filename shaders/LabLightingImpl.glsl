@@ -2,14 +2,28 @@
   // VTK's colour code gave diffuseColor (Kd), specularColor (Ks) and opacity (d); its normal
   // code normalVCVSOutput; vertexVC is the eye-space position. LabShaderCode.cxx puts
   // labDirLit[i] and labSpotLit[i], the shadow map's share of each light, before this.
-  vec3 labBase = diffuseColor; // Kd x diffuse map texel
-  vec3 labSpec = specularColor; // Ks x specular map texel
+  vec3 labBase = labDecode(diffuseColor); // Kd x diffuse map texel
+  vec3 labSpec = labDecode(specularColor); // Ks x specular map texel (a map is data: not decoded)
+  vec3 labGlow = labDecode(labEmission);   // Ke x emissive map texel
+  float labCutout = 1.0;                   // the alpha of map_d, else of map_Kd
 #ifdef LAB_DIFFUSE_MAP
-  labBase *= texture(LAB_DIFFUSE_MAP, labMapCoordinate(labDiffuseTransform, tcoordVCVSOutput)).rgb;
+  vec4 labDiffuseTexel = texture(LAB_DIFFUSE_MAP, labMapCoordinate(labDiffuseTransform, tcoordVCVSOutput));
+  labBase *= labDecode(labDiffuseTexel.rgb);
+  labCutout = labDiffuseTexel.a;
 #endif
 #ifdef LAB_SPECULAR_MAP
   labSpec *= texture(LAB_SPECULAR_MAP, labMapCoordinate(labSpecularTransform, tcoordVCVSOutput)).rgb;
 #endif
+#ifdef LAB_EMISSIVE_MAP
+  labGlow *= labDecode(texture(LAB_EMISSIVE_MAP, labMapCoordinate(labEmissiveTransform, tcoordVCVSOutput)).rgb);
+#endif
+#ifdef LAB_ALPHA_MAP
+  labCutout = texture(LAB_ALPHA_MAP, labMapCoordinate(labAlphaTransform, tcoordVCVSOutput)).r;
+#endif
+  if (labCutout < 0.5)
+  {
+    discard; // a cut-out: leaves, fences, decals
+  }
   // Ns 0 is common in exported files; pow(x, 0) would paint the object white.
   float labN_s = clamp(labShininess, 1.0, 1000.0);
   vec3 labP = vertexVC.xyz;
@@ -19,14 +33,14 @@
   LabTerms labTerms = LabTerms(vec3(0.0), vec3(0.0), vec3(0.0));
   for (int i = 0; i < LAB_DIR_LIGHTS; ++i)
   {
-    labAddLight(labTerms, normalize(-labDirDirection[i]), labDirColour[i], labDirAmbient[i], labDirSpecular[i],
+    labAddLight(labTerms, normalize(-labDirDirection[i]), labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i],
       labDirLit[i], labN, labV, labN_s);
   }
   for (int i = 0; i < LAB_POINT_LIGHTS; ++i)
   {
     vec3 toLight = labPointPosition[i] - labP;
     float d = length(toLight);
-    labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labPointColour[i],
+    labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labDecode(labPointColour[i]),
       labPointAmbient[i], labPointSpecular[i], 1.0, labN, labV, labN_s);
   }
   for (int i = 0; i < LAB_SPOT_LIGHTS; ++i)
@@ -34,14 +48,14 @@
     vec3 toLight = labSpotPosition[i] - labP;
     float d = length(toLight);
     vec3 L = toLight / d;
-    labAddLight(labTerms, L, labAttenuation(labSpotAttenuation[i], d) * labSpotColour[i], labSpotAmbient[i],
+    labAddLight(labTerms, L, labAttenuation(labSpotAttenuation[i], d) * labDecode(labSpotColour[i]), labSpotAmbient[i],
       labSpotSpecular[i], labSpotLit[i] * labSpotCone(L, labSpotDirection[i], labSpotCosInner[i], labSpotCosOuter[i]),
       labN, labV, labN_s);
   }
-  vec3 labColour = (labTerms.ambient + labTerms.diffuse) * labBase + labTerms.specular * labSpec;
+  vec3 labColour = (labTerms.ambient + labTerms.diffuse) * labBase + labTerms.specular * labSpec + labGlow;
 #ifdef LAB_EDGE_COLOUR
   labColour = mix(labColour, edgeColor, emix); // VTK's edge code: its edge colour, unlit
 #endif
   // VTK's own convention for selections and vertices (ambient 1, diffuse 0): its colour stays.
   bool labOverlay = ambientIntensity == 1.0 && diffuseIntensity == 0.0;
-  gl_FragData[0] = labOverlay ? vec4(ambientColor, opacity) : vec4(min(labColour, vec3(1.0)), opacity);
+  gl_FragData[0] = labOverlay ? vec4(ambientColor, opacity) : vec4(labEncode(min(labColour, vec3(1.0))), opacity);

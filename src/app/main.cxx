@@ -1,4 +1,5 @@
 // lablight: meshes and scenes under the lab's lighting, in a window or straight to a PNG.
+#include "LabAntiAliasing.h"
 #include "LabBackend.h"
 #include "LabError.h"
 #include "LabExitCode.h"
@@ -44,6 +45,8 @@ Scene sceneOf(const Options& options)
   given.camera = options.camera;
   given.background = options.background;
   given.shading = options.shading;
+  given.colorSpace = options.colorSpace;
+  given.antiAliasing = options.antiAliasing;
   if (!options.lights.empty())
   {
     given.lights = options.lights;
@@ -186,6 +189,7 @@ int run(int argc, char** argv)
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.05, 0.05, 0.08);
   window->AddRenderer(renderer);
+  setAntiAliasing(window, scene.antiAliasing.value_or(AntiAliasing::FXAA));
   BuiltScene built =
     buildScene(scene, renderer, { !options.quiet, options.verbose, options.maxTexturePixels, options.textureRoot },
       loadProgress(options.quiet), !options.noMaps);

@@ -10,6 +10,7 @@ vtk_module_add_module(LabLight::Shading
   SOURCES
     LabAttachedShading.cxx
     LabAttenuation.cxx
+    LabColorSpace.cxx
     LabLights.cxx
     LabShading.cxx
     LabShadingModel.cxx
@@ -20,6 +21,6 @@ vtk_module_add_module(LabLight::Shading
     private/LabShaderCode.cxx
     ${lablight_shader_sources}
   HEADERS vtkLabLight.h vtkLabPolyDataMapper.h vtkLabShading.h
-  NOWRAP_HEADERS LabAttenuation.h LabLightParameters.h LabLights.h LabShading.h LabShadingModel.h)
+  NOWRAP_HEADERS LabAttenuation.h LabColorSpace.h LabLightParameters.h LabLights.h LabShading.h LabShadingModel.h)
 # The light rig and the GLSL glue (private/) are not installed.
 vtk_module_include(LabLight::Shading PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)

@@ -81,11 +81,15 @@ private:
   void Replace(const lablight::LightRig& rig)
   {
     this->Actor->GetMapper()->Update(); // so that the input's texture coordinates are known
-    const std::string declarations = lablight::lightingDeclarations(this->Model, this->Maps(), rig, false);
+    lablight::LabCodeSettings settings;
+    settings.model = this->Model;
+    settings.maps = this->Maps();
+    settings.declareUniforms = false;
+    const std::string declarations = lablight::lightingDeclarations(settings, rig);
     std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);
     if (rig.empty() && this->Actor->GetProperty()->GetLighting())
     {
-      replacements.push_back(lablight::noLightReplacement());
+      replacements.push_back(lablight::noLightReplacement(settings.maps));
     }
     if (declarations == this->Declarations && replacements == this->Replacements)
     {

@@ -39,6 +39,7 @@ void vtkLabPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ShadingModel: " << lablight::shadingModelName(this->ShadingModel) << "\n";
+  os << indent << "ColorSpace: " << lablight::colorSpaceName(this->ColorSpace) << "\n";
   os << indent << "UseMaps: " << (this->UseMaps ? "On" : "Off") << "\n";
 }
 
@@ -47,6 +48,15 @@ void vtkLabPolyDataMapper::SetShadingModel(lablight::ShadingModel model)
   if (model != this->ShadingModel)
   {
     this->ShadingModel = model;
+    this->SettingsTime.Modified();
+  }
+}
+
+void vtkLabPolyDataMapper::SetColorSpace(lablight::ColorSpace space)
+{
+  if (space != this->ColorSpace)
+  {
+    this->ColorSpace = space;
     this->SettingsTime.Modified();
   }
 }
@@ -92,9 +102,10 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor)
 {
   const lablight::LightRig& rig = this->Internals->Rig;
+  const lablight::LabMaps maps = this->MapsOf(actor);
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   vtkShaderProgram::Substitute(
-    fs, "//VTK::Light::Dec", lablight::lightingDeclarations(this->ShadingModel, this->MapsOf(actor), rig, true));
+    fs, "//VTK::Light::Dec", lablight::lightingDeclarations({ this->ShadingModel, this->ColorSpace, maps, true }, rig));
   shaders[vtkShader::Fragment]->SetSource(fs);
 
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
@@ -103,7 +114,7 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
   std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);
   if (rig.empty() && actor->GetProperty()->GetLighting())
   {
-    replacements.push_back(lablight::noLightReplacement());
+    replacements.push_back(lablight::noLightReplacement(maps));
   }
   this->Internals->Primitives[this->LastBoundBO].Lit = lablight::replaceInShader(fs, replacements);
   shaders[vtkShader::Fragment]->SetSource(fs);

@@ -15,6 +15,7 @@
 #ifndef vtkLabPolyDataMapper_h
 #define vtkLabPolyDataMapper_h
 
+#include "LabColorSpace.h"
 #include "LabLightShadingModule.h"
 #include "LabShadingModel.h"
 
@@ -38,6 +39,10 @@ public:
   void SetShadingModel(lablight::ShadingModel model);
   lablight::ShadingModel GetShadingModel() const { return this->ShadingModel; }
 
+  /// Linear (the default, the lab's) or sRGB (LabColorSpace.h); a change rebuilds the shaders.
+  void SetColorSpace(lablight::ColorSpace space);
+  lablight::ColorSpace GetColorSpace() const { return this->ColorSpace; }
+
   /// Whether the diffuse and specular maps apply (on by default); off, every texel is 1. A
   /// change rebuilds the shaders, not the vertex buffers.
   void SetUseMaps(bool use);
@@ -59,6 +64,7 @@ private:
   lablight::LabMaps MapsOf(vtkActor* actor);
 
   lablight::ShadingModel ShadingModel = lablight::ShadingModel::BlinnPhong;
+  lablight::ColorSpace ColorSpace = lablight::ColorSpace::Linear;
   bool UseMaps = true;
   vtkTimeStamp SettingsTime; // the last change of the model or the maps
   class vtkInternals;        // the light rig and per-primitive state, kept out of this header

@@ -4,6 +4,7 @@
 
 #include <vtkInformation.h>
 #include <vtkInformationDoubleKey.h>
+#include <vtkInformationDoubleVectorKey.h>
 #include <vtkInformationObjectBaseKey.h>
 #include <vtkObjectFactory.h>
 #include <vtkProperty.h>
@@ -13,6 +14,7 @@
 vtkStandardNewMacro(vtkLabShading);
 vtkInformationKeyMacro(vtkLabShading, SHININESS, Double);
 vtkInformationKeyMacro(vtkLabShading, ATTACHED_SHADING, ObjectBase);
+vtkInformationKeyRestrictedMacro(vtkLabShading, EMISSION, DoubleVector, 3);
 
 namespace
 {
@@ -23,6 +25,22 @@ void vtkLabShading::SetShininess(vtkProperty* property, double shininess)
 {
   property->GetInformation()->Set(SHININESS(), shininess);
   property->SetSpecularPower(std::min(shininess, vtkMaxSpecularPower));
+}
+
+void vtkLabShading::SetEmission(vtkProperty* property, const double emission[3])
+{
+  property->GetInformation()->Set(EMISSION(), emission, 3);
+}
+
+void vtkLabShading::GetEmission(vtkProperty* property, double emission[3])
+{
+  vtkInformation* info = property->GetInformation();
+  const double* factor = property->GetEmissiveFactor();
+  const bool mapped = property->GetTexture("emissiveTexture") != nullptr;
+  for (int i = 0; i < 3; ++i)
+  {
+    emission[i] = info && info->Has(EMISSION()) ? info->Get(EMISSION())[i] : mapped ? factor[i] : 0.0;
+  }
 }
 
 double vtkLabShading::GetShininess(vtkProperty* property)

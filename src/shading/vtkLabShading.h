@@ -9,6 +9,7 @@
 
 class vtkActor;
 class vtkInformationDoubleKey;
+class vtkInformationDoubleVectorKey;
 class vtkInformationObjectBaseKey;
 class vtkProperty;
 class vtkRenderer;
@@ -44,6 +45,14 @@ public:
   static void SetShininess(vtkProperty* property, double shininess);
   static double GetShininess(vtkProperty* property);
   static vtkInformationDoubleKey* SHININESS();
+
+  /// The lab's emission Ke, added after the lights (times map_Ke's texel, the property
+  /// texture "emissiveTexture"), kept in the property's information (EMISSION): VTK's
+  /// EmissiveFactor is (1, 1, 1) by default and only scales its PBR emissive texture. With
+  /// no EMISSION, Ke is the EmissiveFactor where the property has an emissive map, else 0.
+  static void SetEmission(vtkProperty* property, const double emission[3]);
+  static void GetEmission(vtkProperty* property, double emission[3]);
+  static vtkInformationDoubleVectorKey* EMISSION();
 
   /// On an actor's property keys: the lab shading attached to it (attachLabShading).
   static vtkInformationObjectBaseKey* ATTACHED_SHADING();

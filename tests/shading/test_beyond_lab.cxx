@@ -1,13 +1,20 @@
 // The contract's extensions beyond the lab (lab8-lighting.md, "Beyond the lab") against the
-// CPU reference: spot lights, so far.
+// CPU reference: spot lights, emission, cut-outs and the sRGB colour space.
+#include "LabCheckerTexture.h"
 #include "LabFeatureScene.h"
 #include "LabLights.h"
+#include "LabShading.h"
+#include "vtkLabPolyDataMapper.h"
+#include "vtkLabShading.h"
 
 #include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkLight.h>
 #include <vtkPolyData.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTexture.h>
 
 #include <gtest/gtest.h>
 
@@ -19,6 +26,13 @@ using labtest::Shading;
 namespace
 {
 constexpr double tolerance = 2.0;
+
+labref::Lights oneLightOf(const lablight::LightParameters& light)
+{
+  labref::Lights lights;
+  lights.directional.push_back(light);
+  return lights;
+}
 
 // The pixel whose ray meets the quad nearest to (x, 0) in world coordinates, on the row
 // through the centre (rows are symmetric: y = 0 between the two middle rows).
@@ -65,4 +79,138 @@ TEST(BeyondTheLab, SpotLightCones)
       previous = expected.r;
     }
   }
+}
+
+// Ke is added once, after the lights, before the clamp: alone (no light on) and with a light.
+TEST(BeyondTheLab, Emission)
+{
+  const double ke[3] = { 0.3, 0.1, 0.05 };
+  const lablight::LightParameters light = lablight::directionalLight({ -0.2, -0.3, -1 }, { 0.5, 0.5, 0.5 });
+  labref::Material material;
+  material.base = { 0.4, 0.5, 0.6 };
+  for (bool lit : { false, true })
+  {
+    for (Shading shading : { Shading::Lab, Shading::Attached })
+    {
+      labtest::FeatureScene scene = labtest::featureScene(shading,
+        [&](vtkRenderer* r)
+        {
+          if (lit)
+          {
+            r->AddLight(lablight::makeLight(light));
+          }
+          auto actor = labtest::featureActor(labtest::featureQuad(), material.base);
+          vtkLabShading::SetEmission(actor->GetProperty(), ke);
+          r->AddActor(actor);
+        });
+      ASSERT_TRUE(scene.window);
+      const Image image = labtest::grab(scene.window);
+      const int x = 60, y = 50;
+      labref::Lights lights;
+      if (lit)
+      {
+        lights.directional.push_back(light);
+      }
+      const glm::dvec3 unclamped =
+        labref::shade(labtest::eyePoint(x, y), { 0, 0, 1 }, material, lights, labref::Model::BlinnPhong);
+      const glm::dvec3 expected = glm::min(unclamped + glm::dvec3(ke[0], ke[1], ke[2]), glm::dvec3(1.0));
+      EXPECT_LE(labtest::offBy(image, x, y, expected), tolerance)
+        << labtest::shadingName(shading) << (lit ? " with a light" : " alone");
+    }
+  }
+}
+
+// A checker map_Kd with alpha 0 in half its cells: those cells show the background exactly.
+TEST(BeyondTheLab, CutOutsShowTheBackground)
+{
+  labtest::Checker checker;
+  checker.cells = 4;
+  checker.even = { 200, 150, 100 };
+  checker.odd = { 90, 160, 220 };
+  checker.oddAlpha = 0;
+  const glm::dvec3 background(0.2, 0.3, 0.4);
+  const lablight::LightParameters light = lablight::directionalLight({ 0, 0, -1 }, { 0.6, 0.6, 0.6 });
+  for (Shading shading : { Shading::Lab, Shading::Attached })
+  {
+    labtest::FeatureScene scene = labtest::featureScene(shading,
+      [&](vtkRenderer* r)
+      {
+        r->SetBackground(background.x, background.y, background.z);
+        r->AddLight(lablight::makeLight(light));
+        auto actor = labtest::featureActor(labtest::featureQuad(), glm::dvec3(1.0));
+        actor->GetProperty()->SetTexture("diffuseTexture", labtest::makeCheckerTexture(checker));
+        actor->ForceOpaqueOn(); // d = 1: opaque, as the importer makes it
+        r->AddActor(actor);
+      });
+    ASSERT_TRUE(scene.window);
+    const Image image = labtest::grab(scene.window);
+    int cut = 0, kept = 0;
+    for (int y = 20; y < labtest::featureHeight - 20; y += 3)
+    {
+      for (int x = 40; x < labtest::featureWidth - 40; x += 3)
+      {
+        const glm::dvec3 p = labtest::eyePoint(x, y);
+        const glm::dvec2 uv((p.x + 1) / 2, (p.y + 1) / 2);
+        if (std::abs(p.x) > 0.95 || std::abs(p.y) > 0.95 || checker.nearBorder(uv, 0.1))
+        {
+          continue;
+        }
+        const glm::dvec3 texel = checker.texel(uv);
+        if (texel == glm::dvec3(checker.odd) / 255.0)
+        {
+          ++cut;
+          EXPECT_LE(labtest::offBy(image, x, y, background), 0.5) << labtest::shadingName(shading);
+        }
+        else
+        {
+          ++kept;
+          labref::Material material;
+          material.base = texel;
+          EXPECT_LE(labtest::offBy(image, x, y,
+                      labref::shade(p, { 0, 0, 1 }, material, oneLightOf(light), labref::Model::BlinnPhong)),
+            tolerance)
+            << labtest::shadingName(shading);
+        }
+      }
+    }
+    EXPECT_GT(cut, 40);
+    EXPECT_GT(kept, 40);
+  }
+}
+
+// srgb: Kd and the light's colour decoded, the clamped sum encoded (the formula, by hand).
+TEST(BeyondTheLab, SRGBColourSpace)
+{
+  const auto decode = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+  const auto encode = [](double c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1 / 2.4) - 0.055; };
+  const glm::dvec3 kd(0.5, 0.25, 0.75), colour(0.9, 0.8, 0.7);
+  const lablight::LightParameters light =
+    lablight::directionalLight({ -0.2, -0.3, -1 }, { colour.x, colour.y, colour.z });
+  labtest::FeatureScene scene = labtest::featureScene(Shading::Lab,
+    [&](vtkRenderer* r)
+    {
+      r->AddLight(lablight::makeLight(light));
+      r->AddActor(labtest::featureActor(labtest::featureQuad(), kd));
+    });
+  ASSERT_TRUE(scene.window);
+  lablight::forEachLabMapper(
+    scene.renderer, [](vtkLabPolyDataMapper* mapper) { mapper->SetColorSpace(lablight::ColorSpace::SRGB); });
+  const Image image = labtest::grab(scene.window);
+  labref::Material material;
+  material.base = glm::dvec3(decode(kd.x), decode(kd.y), decode(kd.z));
+  material.spec = glm::dvec3(decode(1.0));
+  lablight::LightParameters linear = light;
+  linear.colour = { decode(colour.x), decode(colour.y), decode(colour.z) };
+  const int x = 70, y = 55;
+  const glm::dvec3 c =
+    labref::shade(labtest::eyePoint(x, y), { 0, 0, 1 }, material, oneLightOf(linear), labref::Model::BlinnPhong);
+  const glm::dvec3 expected(encode(c.x), encode(c.y), encode(c.z));
+  EXPECT_LE(labtest::offBy(image, x, y, expected), tolerance);
+  // And not the linear colour space's answer.
+  material.base = kd;
+  material.spec = glm::dvec3(1.0);
+  EXPECT_GT(
+    labtest::offBy(image, x, y,
+      labref::shade(labtest::eyePoint(x, y), { 0, 0, 1 }, material, oneLightOf(light), labref::Model::BlinnPhong)),
+    10);
 }

@@ -29,7 +29,8 @@ vtkSmartPointer<vtkTexture> makeCheckerTexture(const Checker& checker)
 {
   vtkNew<vtkImageData> image;
   image->SetDimensions(checker.cells, checker.cells, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  const bool alpha = checker.evenAlpha < 255 || checker.oddAlpha < 255;
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, alpha ? 4 : 3);
   for (int j = 0; j < checker.cells; ++j) // image row 0 is at texture coordinate v = 0
   {
     for (int i = 0; i < checker.cells; ++i)
@@ -39,6 +40,10 @@ vtkSmartPointer<vtkTexture> makeCheckerTexture(const Checker& checker)
       p[0] = colour.r;
       p[1] = colour.g;
       p[2] = colour.b;
+      if (alpha)
+      {
+        p[3] = (i + j) % 2 ? checker.oddAlpha : checker.evenAlpha;
+      }
     }
   }
   auto texture = vtkSmartPointer<vtkTexture>::New();

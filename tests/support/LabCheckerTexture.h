@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
+
 class vtkTexture;
 
 namespace labtest
@@ -15,6 +17,8 @@ struct Checker
   int cells = 8;    // cells per side, one texel each
   glm::u8vec3 even; // colour of the cell (0, 0), a texel of 8-bit channels
   glm::u8vec3 odd;
+  std::uint8_t evenAlpha = 255; // below 255 in either: an RGBA texture
+  std::uint8_t oddAlpha = 255;
 
   /// The texel at texture coordinates (u, v), as the GPU reads it with nearest filtering.
   glm::dvec3 texel(const glm::dvec2& uv) const;

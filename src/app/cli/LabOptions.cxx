@@ -89,6 +89,8 @@ struct Texts
   std::string resolution = "1280,720";
   std::string backend = "auto";
   std::string shading;
+  std::string colorSpace;
+  std::string antiAliasing;
   std::string background;
   std::vector<std::string> lights;
   std::string cameraPosition;
@@ -124,6 +126,22 @@ void convert(const Texts& texts, Options& options)
     if (!options.shading)
     {
       usageError("--shading: unknown model '" + texts.shading + "' (expected blinn-phong or phong)");
+    }
+  }
+  if (!texts.colorSpace.empty())
+  {
+    options.colorSpace = parseColorSpace(texts.colorSpace);
+    if (!options.colorSpace)
+    {
+      usageError("--color-space: unknown colour space '" + texts.colorSpace + "' (expected linear or srgb)");
+    }
+  }
+  if (!texts.antiAliasing.empty())
+  {
+    options.antiAliasing = parseAntiAliasing(texts.antiAliasing);
+    if (!options.antiAliasing)
+    {
+      usageError("--anti-aliasing: unknown mode '" + texts.antiAliasing + "' (expected none, fxaa or msaa)");
     }
   }
   if (!texts.background.empty())
@@ -206,6 +224,8 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--shading", texts.shading, "specular model: blinn-phong or phong");
   app.add_flag("--no-maps", options.noMaps, "ignore diffuse and specular maps");
   app.add_flag("--shadows", options.shadows, "every directional and spot light casts shadows");
+  app.add_option("--color-space", texts.colorSpace, "linear (the lab's) or srgb");
+  app.add_option("--anti-aliasing", texts.antiAliasing, "none, fxaa (the default) or msaa");
   app.add_option("--background", texts.background, "background colour R,G,B in 0..1");
   app
     .add_option("--light", texts.lights,

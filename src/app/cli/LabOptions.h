@@ -2,7 +2,9 @@
 #ifndef LabOptions_h
 #define LabOptions_h
 
+#include "LabAntiAliasing.h"
 #include "LabBackend.h"
+#include "LabColorSpace.h"
 #include "LabScene.h"
 #include "LabShadingModel.h"
 #include "vtkLabOBJImporter.h"
@@ -24,7 +26,9 @@ struct Options
   Backend backend = Backend::Auto;
   std::optional<ShadingModel> shading; // over the scene's
   bool noMaps = false;
-  bool shadows = false; // every directional and spot light casts shadows
+  bool shadows = false;                     // every directional and spot light casts shadows
+  std::optional<ColorSpace> colorSpace;     // over the scene's
+  std::optional<AntiAliasing> antiAliasing; // over the scene's
   std::optional<Vec3> background;
   std::vector<LightParameters> lights; // given: they replace the scene's
   CameraSpec camera;                   // each part given replaces the scene's

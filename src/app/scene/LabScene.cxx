@@ -376,7 +376,8 @@ Scene loadScene(const std::string& path)
   }
   const json document = readJsonFile(path);
   const Checked root(document, "", path);
-  root.onlyKeys({ "version", "description", "camera", "background", "shading", "lights", "objects" });
+  root.onlyKeys({ "version", "description", "camera", "background", "shading", "color_space", "anti_aliasing", "lights",
+    "objects" });
   if (root.has("version") && root.at("version").integer(0, 1000) != 1)
   {
     root.at("version").fail("unsupported version (this lablight reads version 1)");
@@ -397,6 +398,14 @@ Scene loadScene(const std::string& path)
   if (root.has("shading"))
   {
     scene.shading = parseShadingModel(root.at("shading").oneOf({ "blinn-phong", "phong" }));
+  }
+  if (root.has("color_space"))
+  {
+    scene.colorSpace = parseColorSpace(root.at("color_space").oneOf({ "linear", "srgb" }));
+  }
+  if (root.has("anti_aliasing"))
+  {
+    scene.antiAliasing = parseAntiAliasing(root.at("anti_aliasing").oneOf({ "none", "fxaa", "msaa" }));
   }
   if (root.has("lights"))
   {
@@ -476,6 +485,8 @@ void overlaySettings(Scene& scene, const Scene& given)
   replaceIfGiven(scene.camera.viewAngle, given.camera.viewAngle);
   replaceIfGiven(scene.background, given.background);
   replaceIfGiven(scene.shading, given.shading);
+  replaceIfGiven(scene.colorSpace, given.colorSpace);
+  replaceIfGiven(scene.antiAliasing, given.antiAliasing);
   replaceIfGiven(scene.lights, given.lights);
 }
 }

@@ -3,6 +3,8 @@
 #ifndef LabScene_h
 #define LabScene_h
 
+#include "LabAntiAliasing.h"
+#include "LabColorSpace.h"
 #include "LabLightParameters.h"
 #include "LabShadingModel.h"
 
@@ -45,6 +47,8 @@ struct Scene
   CameraSpec camera; // a camera left out is reset to fit the scene
   std::optional<Vec3> background;
   std::optional<ShadingModel> shading;
+  std::optional<ColorSpace> colorSpace;               // none given: linear
+  std::optional<AntiAliasing> antiAliasing;           // none given: fxaa
   std::optional<std::vector<LightParameters>> lights; // none given: the default light rig
   std::vector<ObjectSpec> objects;
   std::vector<ScatterSpec> scatters;
@@ -61,7 +65,8 @@ Scene loadScene(const std::string& path);
 /// add up; a later file's camera parts, background, shading and lights replace earlier ones.
 Scene sceneFromFiles(const std::vector<std::string>& files);
 
-/// Replaces the scene's camera parts, background, shading and lights by those given.
+/// Replaces the scene's camera parts, background, shading, colour space, anti-aliasing and
+/// lights by those given.
 void overlaySettings(Scene& scene, const Scene& given);
 }
 

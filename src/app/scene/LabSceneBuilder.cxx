@@ -280,7 +280,13 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
   built.shadows =
     std::any_of(built.specs.begin(), built.specs.end(), [](const LightParameters& l) { return l.shadows; });
   setShadows(renderer, built.shadows);
-  forEachLabMapper(renderer, [maps](vtkLabPolyDataMapper* mapper) { mapper->SetUseMaps(maps); });
+  built.colorSpace = scene.colorSpace.value_or(ColorSpace::Linear);
+  forEachLabMapper(renderer,
+    [maps, &built](vtkLabPolyDataMapper* mapper)
+    {
+      mapper->SetUseMaps(maps);
+      mapper->SetColorSpace(built.colorSpace);
+    });
   for (vtkActor* markerActor : built.markers)
   {
     if (markerActor)

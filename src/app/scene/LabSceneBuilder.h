@@ -27,6 +27,7 @@ struct BuiltScene
   ShadingModel model = ShadingModel::BlinnPhong;  // the lab shading's model
   bool maps = true;                               // whether diffuse and specular maps apply
   bool shadows = false;                           // whether shadow maps are drawn
+  ColorSpace colorSpace = ColorSpace::Linear;
 };
 
 /// How far the scene has loaded: models placed out of all to place.

@@ -81,6 +81,13 @@ void LabViewer::setMaps(bool on)
   this->refresh();
 }
 
+void LabViewer::setColorSpace(ColorSpace space)
+{
+  this->Scene.colorSpace = space;
+  forEachLabMapper(this->Renderer, [space](vtkLabPolyDataMapper* mapper) { mapper->SetColorSpace(space); });
+  this->refresh();
+}
+
 void LabViewer::setShadows(bool on)
 {
   this->Scene.shadows = on;
@@ -211,7 +218,7 @@ std::string LabViewer::legend() const
 {
   std::ostringstream text;
   text << shadingModelName(this->Model) << ", maps " << (this->Maps ? "on" : "off")
-       << (this->Scene.shadows ? ", shadows" : "");
+       << (this->Scene.shadows ? ", shadows" : "") << (this->Scene.colorSpace == ColorSpace::SRGB ? ", sRGB" : "");
   for (size_t i = 0; i < this->Scene.lights.size(); ++i)
   {
     const LightParameters& spec = this->Scene.specs[i];
@@ -246,6 +253,7 @@ const char* LabViewer::keyHelp()
          "M        maps on / off\n"
          "1-9      light i on / off\n"
          "D        shadows on / off\n"
+         "G        linear / sRGB colour space\n"
          "Tab      select the next point or spot light\n"
          "arrows   move it in X and Z\n"
          "PgUp/Dn  move it in Y\n"

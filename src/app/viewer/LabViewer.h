@@ -28,6 +28,8 @@ public:
   /// Shadows of every directional and spot light, or none.
   bool shadows() const { return this->Scene.shadows; }
   void setShadows(bool on);
+  ColorSpace colorSpace() const { return this->Scene.colorSpace; }
+  void setColorSpace(ColorSpace space);
 
   size_t lightCount() const { return this->Scene.lights.size(); }
   bool lightOn(size_t index) const;

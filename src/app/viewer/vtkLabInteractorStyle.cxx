@@ -45,6 +45,14 @@ std::function<void()> vtkLabInteractorStyle::ActionFor(const std::string& key)
   {
     return [&viewer] { viewer.setMaps(!viewer.maps()); };
   }
+  if (key == "g")
+  {
+    return [&viewer]
+    {
+      viewer.setColorSpace(
+        viewer.colorSpace() == lablight::ColorSpace::SRGB ? lablight::ColorSpace::Linear : lablight::ColorSpace::SRGB);
+    };
+  }
   if (key == "d")
   {
     return [&viewer] { viewer.setShadows(!viewer.shadows()); };

@@ -3,6 +3,7 @@
 #include <vtkActor.h>
 #include <vtkInformation.h>
 #include <vtkInformationDoubleKey.h>
+#include <vtkInformationDoubleVectorKey.h>
 #include <vtkInformationKeyLookup.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -34,16 +35,24 @@ const MapSlot mapSlots[] = {
   { "bump", "normalTexture", &tinyobj::material_t::bump_texname, &tinyobj::material_t::bump_texopt },
   { "norm", "normalTexture", &tinyobj::material_t::normal_texname, &tinyobj::material_t::normal_texopt },
   { "map_Ke", "emissiveTexture", &tinyobj::material_t::emissive_texname, &tinyobj::material_t::emissive_texopt },
+  { "map_d", "alphaTexture", &tinyobj::material_t::alpha_texname, &tinyobj::material_t::alpha_texopt },
 };
 
-void setShininess(vtkProperty* property, double shininess)
+// The lab's values that vtkProperty cannot hold, in vtkLabShading's keys. Looked up by name:
+// LabLight::Import does not link LabLight::Shading, which reads them.
+void setLabValues(vtkProperty* property, const tinyobj::material_t& values)
 {
   constexpr double vtkMaxSpecularPower = 128; // vtkProperty's clamp
-  property->SetSpecularPower(std::min(shininess, vtkMaxSpecularPower));
-  // Looked up by name: LabLight::Import does not link LabLight::Shading, which reads it.
+  property->SetSpecularPower(std::min(double(values.shininess), vtkMaxSpecularPower));
   if (auto* key = vtkInformationDoubleKey::SafeDownCast(vtkInformationKeyLookup::Find("SHININESS", "vtkLabShading")))
   {
-    property->GetInformation()->Set(key, shininess);
+    property->GetInformation()->Set(key, values.shininess);
+  }
+  const double emission[3] = { values.emission[0], values.emission[1], values.emission[2] };
+  if (auto* key =
+        vtkInformationDoubleVectorKey::SafeDownCast(vtkInformationKeyLookup::Find("EMISSION", "vtkLabShading")))
+  {
+    property->GetInformation()->Set(key, emission, 3);
   }
 }
 }
@@ -67,7 +76,7 @@ vtkSmartPointer<vtkActor> ActorMaker::make(vtkPolyData* mesh, const Material& ma
   property->SetDiffuseColor(values.diffuse[0], values.diffuse[1], values.diffuse[2]);
   property->SetSpecularColor(values.specular[0], values.specular[1], values.specular[2]);
   property->SetSpecular(1.0); // VTK's default 0 would scale Ks away
-  setShininess(property, values.shininess);
+  setLabValues(property, values);
   property->SetOpacity(values.dissolve);
   if (values.dissolve >= 1)
   {

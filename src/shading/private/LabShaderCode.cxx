@@ -70,21 +70,25 @@ std::array<float, 3> floats(const Vec3& v)
 }
 }
 
-std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, const LightRig& rig, bool declareUniforms)
+std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig& rig)
 {
-  std::string code = "#define LAB_MAX_DIR_LIGHTS " + std::to_string(maxDirectionalLights) +
-    "\n#define LAB_MAX_POINT_LIGHTS " + std::to_string(maxPointLights) + "\n#define LAB_MAX_SPOT_LIGHTS " +
-    std::to_string(maxSpotLights) + "\n#define LAB_DIR_LIGHTS " + std::to_string(rig.directional.size()) +
-    "\n#define LAB_POINT_LIGHTS " + std::to_string(rig.point.size()) + "\n#define LAB_SPOT_LIGHTS " +
-    std::to_string(rig.spot.size()) + "\n#define LAB_PHONG " + (model == ShadingModel::Phong ? "1" : "0") +
-    "\n#define LAB_DECLARE_UNIFORMS " + (declareUniforms ? "1" : "0") + "\n";
-  if (!maps.diffuse.empty())
+  const auto define = [](const char* name, const std::string& value)
+  { return std::string("#define ") + name + " " + value + "\n"; };
+  std::string code = define("LAB_MAX_DIR_LIGHTS", std::to_string(maxDirectionalLights)) +
+    define("LAB_MAX_POINT_LIGHTS", std::to_string(maxPointLights)) +
+    define("LAB_MAX_SPOT_LIGHTS", std::to_string(maxSpotLights)) +
+    define("LAB_DIR_LIGHTS", std::to_string(rig.directional.size())) +
+    define("LAB_POINT_LIGHTS", std::to_string(rig.point.size())) +
+    define("LAB_SPOT_LIGHTS", std::to_string(rig.spot.size())) +
+    define("LAB_PHONG", settings.model == ShadingModel::Phong ? "1" : "0") +
+    define("LAB_SRGB", settings.colorSpace == ColorSpace::SRGB ? "1" : "0") +
+    define("LAB_DECLARE_UNIFORMS", settings.declareUniforms ? "1" : "0");
+  const LabMaps& maps = settings.maps;
+  for (const auto& [name, sampler] :
+    { std::pair{ "LAB_DIFFUSE_MAP", &maps.diffuse }, std::pair{ "LAB_SPECULAR_MAP", &maps.specular },
+      std::pair{ "LAB_EMISSIVE_MAP", &maps.emissive }, std::pair{ "LAB_ALPHA_MAP", &maps.alpha } })
   {
-    code += "#define LAB_DIFFUSE_MAP " + maps.diffuse + "\n";
-  }
-  if (!maps.specular.empty())
-  {
-    code += "#define LAB_SPECULAR_MAP " + maps.specular + "\n";
+    code += sampler->empty() ? "" : define(name, *sampler);
   }
   return code + LabLightingDec + "//VTK::Light::Dec\n";
 }
@@ -119,21 +123,29 @@ std::vector<Replacement> labReplacements(const LightRig& rig)
   return replacements;
 }
 
-Replacement noLightReplacement()
+Replacement noLightReplacement(const LabMaps& maps)
 {
+  // VTK declares no normal then; the emission needs none.
+  std::string glow = "labDecode(labEmission)";
+  if (!maps.emissive.empty())
+  {
+    glow += " * labDecode(texture(LAB_EMISSIVE_MAP, labMapCoordinate(labEmissiveTransform, tcoordVCVSOutput)).rgb)";
+  }
   return { vtkUnlitColourLine,
     "gl_FragData[0] = ambientIntensity == 1.0 && diffuseIntensity == 0.0 ? vec4(ambientColor, opacity) : "
-    "vec4(0.0, 0.0, 0.0, opacity);" };
+    "vec4(labEncode(min(" +
+      glow + ", vec3(1.0))), opacity);" };
 }
 
 bool replaceInShader(std::string& source, const std::vector<Replacement>& replacements)
 {
-  const bool lit = source.find(vtkLitColour) != std::string::npos;
+  bool lab = false;
   for (const auto& r : replacements)
   {
-    vtkShaderProgram::Substitute(source, r.first, r.second, false);
+    const bool colour = r.first == vtkLitColour || r.first == vtkUnlitColourLine;
+    lab = vtkShaderProgram::Substitute(source, r.first, r.second, false) && colour ? true : lab;
   }
-  return lit;
+  return lab;
 }
 
 LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
@@ -190,12 +202,17 @@ LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
   v.pointSpecular.resize(maxPointLights);
   vtkProperty* property = actor->GetProperty();
   v.shininess = float(vtkLabShading::GetShininess(property));
+  double ke[3];
+  vtkLabShading::GetEmission(property, ke);
+  v.emission = { float(ke[0]), float(ke[1]), float(ke[2]) };
   vtkTexture* actorTexture = actor->GetTexture();
   vtkMatrix4x4* applied =
     actorTexture && actorTexture->GetTransform() ? actorTexture->GetTransform()->GetMatrix() : nullptr;
   vtkTexture* diffuse = property->GetTexture("diffuseTexture") ? property->GetTexture("diffuseTexture") : actorTexture;
   v.diffuseTransform = mapTransform(diffuse, applied);
   v.specularTransform = mapTransform(property->GetTexture("specularTexture"), applied);
+  v.emissiveTransform = mapTransform(property->GetTexture("emissiveTexture"), applied);
+  v.alphaTransform = mapTransform(property->GetTexture("alphaTexture"), applied);
   return v;
 }
 
@@ -206,6 +223,8 @@ LabMaps labMapsOf(const std::vector<std::string>& samplers)
   LabMaps maps;
   maps.diffuse = has("diffuseTexture") ? "diffuseTexture" : has("actortexture") ? "actortexture" : "";
   maps.specular = has("specularTexture") ? "specularTexture" : "";
+  maps.emissive = has("emissiveTexture") ? "emissiveTexture" : "";
+  maps.alpha = has("alphaTexture") ? "alphaTexture" : "";
   return maps;
 }
 
@@ -221,7 +240,7 @@ LabMaps labMapsOf(vtkActor* actor, int textureCoordinateComponents, bool* ignore
     samplers.push_back(texture.first);
   }
   const LabMaps maps = labMapsOf(samplers);
-  const bool dropped = textureCoordinateComponents != 2 && (!maps.diffuse.empty() || !maps.specular.empty());
+  const bool dropped = textureCoordinateComponents != 2 && !maps.empty();
   if (ignored)
   {
     *ignored = dropped;

@@ -7,6 +7,7 @@
 #ifndef LabShaderCode_h
 #define LabShaderCode_h
 
+#include "LabColorSpace.h"
 #include "LabLightRig.h"
 #include "LabShadingModel.h"
 
@@ -24,10 +25,15 @@ struct LabMaps
 {
   std::string diffuse;
   std::string specular;
+  std::string emissive;
+  std::string alpha;
+
+  bool empty() const { return diffuse.empty() && specular.empty() && emissive.empty() && alpha.empty(); }
 };
 
 /// The lab's maps among the sampler names VTK gives an actor's textures: the property's
-/// "diffuseTexture" (else the actor's own texture, "actortexture") and "specularTexture".
+/// "diffuseTexture" (else the actor's own texture, "actortexture"), "specularTexture",
+/// "emissiveTexture" and "alphaTexture".
 LabMaps labMapsOf(const std::vector<std::string>& samplers);
 
 /// The lab's maps of the actor (its property's textures and its own texture). Maps need 2D
@@ -35,10 +41,19 @@ LabMaps labMapsOf(const std::vector<std::string>& samplers);
 /// `ignored`, when given, says whether that dropped any.
 LabMaps labMapsOf(vtkActor* actor, int textureCoordinateComponents, bool* ignored = nullptr);
 
+/// What the lab's code is compiled for, besides the lights.
+struct LabCodeSettings
+{
+  ShadingModel model = ShadingModel::BlinnPhong;
+  ColorSpace colorSpace = ColorSpace::Linear;
+  LabMaps maps;
+  bool declareUniforms = true; // false: they are VTK custom uniforms, which VTK declares
+};
+
 /// The code that goes before //VTK::Light::Dec (the tag stays for VTK): the light counts
-/// (compile-time, so that the loops unroll as VTK's own per-light code does), the model,
-/// the maps, the uniforms unless VTK declares them as custom uniforms, and the functions.
-std::string lightingDeclarations(ShadingModel model, const LabMaps& maps, const LightRig& rig, bool declareUniforms);
+/// (compile-time, so that the loops unroll as VTK's own per-light code does), the settings,
+/// and the functions.
+std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig& rig);
 
 /// A piece of VTK's finished fragment shader and what the lab puts in its place.
 using Replacement = std::pair<std::string, std::string>;
@@ -48,15 +63,17 @@ using Replacement = std::pair<std::string, std::string>;
 /// and the shadow-map pass's factors are made known to the lab's code.
 std::vector<Replacement> labReplacements(const LightRig& rig);
 
-/// With no light on VTK writes its unlit colour; the lab's is black (ambient is per light),
-/// but for VTK's selections and vertices (ambient 1, diffuse 0), which keep VTK's colour.
-Replacement noLightReplacement();
+/// With no light on VTK writes its unlit colour; the lab's is the emission alone (ambient
+/// is per light), but for VTK's selections and vertices (ambient 1, diffuse 0), which keep
+/// VTK's colour.
+Replacement noLightReplacement(const LabMaps& maps);
 
-/// Makes each replacement in a shader's source; returns whether VTK's lit colour was there.
+/// Makes each replacement in a shader's source; returns whether the lab's colour went in.
 bool replaceInShader(std::string& source, const std::vector<Replacement>& replacements);
 
 /// The uniforms the lab's code reads besides VTK's, for one actor: the lights padded to the
-/// shader's array sizes, the shininess, and each map's texture-coordinate transform.
+/// shader's array sizes, the shininess, the emission, and each map's texture-coordinate
+/// transform.
 struct LabUniformValues
 {
   std::vector<std::array<float, 3>> dirDirection, dirColour, pointPosition, pointColour, pointAttenuation;
@@ -64,7 +81,8 @@ struct LabUniformValues
   std::vector<float> dirAmbient, dirSpecular, pointAmbient, pointSpecular;
   std::vector<float> spotAmbient, spotSpecular, spotCosInner, spotCosOuter;
   float shininess = 32;
-  std::array<float, 16> diffuseTransform{}, specularTransform{};
+  std::array<float, 3> emission{};
+  std::array<float, 16> diffuseTransform{}, specularTransform{}, emissiveTransform{}, alphaTransform{};
 };
 LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig);
 
@@ -94,9 +112,14 @@ void setLabUniforms(Target* target, const LabUniformValues& v)
   floats("labSpotCosInner", v.spotCosInner);
   floats("labSpotCosOuter", v.spotCosOuter);
   target->SetUniformf("labShininess", v.shininess);
-  std::array<float, 16> diffuse = v.diffuseTransform, specular = v.specularTransform;
-  target->SetUniformMatrix4x4("labDiffuseTransform", diffuse.data());
-  target->SetUniformMatrix4x4("labSpecularTransform", specular.data());
+  std::array<float, 3> emission = v.emission;
+  target->SetUniform3f("labEmission", emission.data());
+  const auto matrix = [target](const char* name, std::array<float, 16> m)
+  { target->SetUniformMatrix4x4(name, m.data()); };
+  matrix("labDiffuseTransform", v.diffuseTransform);
+  matrix("labSpecularTransform", v.specularTransform);
+  matrix("labEmissiveTransform", v.emissiveTransform);
+  matrix("labAlphaTransform", v.alphaTransform);
 }
 }
 
