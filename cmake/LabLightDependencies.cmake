@@ -11,7 +11,7 @@ set(LABLIGHT_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms
   FiltersCore FiltersSources FiltersGeneral
   IOImage IOImport IOGeometry
-  ImagingCore
+  ImagingCore ImagingColor ImagingGeneral ImagingMath # the ssim metric: luminance, Gaussian window, products
   InteractionStyle
   RenderingCore RenderingOpenGL2 RenderingUI RenderingFreeType RenderingAnnotation)
 # The Python wrapping (python/) builds for the Python that has Debian's vtkmodules, not one

@@ -6,8 +6,13 @@ add_library(LabLightApp STATIC
   cli/LabLightOption.cxx
   cli/LabNumbers.cxx
   cli/LabOptions.cxx
+  output/LabDifferenceImage.cxx
+  output/LabMetrics.cxx
+  output/LabPixelsMetric.cxx
   output/LabReference.cxx
   output/LabRender.cxx
+  output/LabSsimMetric.cxx
+  output/LabVtkMetric.cxx
   scene/LabJsonFile.cxx
   scene/LabModels.cxx
   scene/LabScene.cxx

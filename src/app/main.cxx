@@ -96,7 +96,7 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
   {
     return exitcode::done;
   }
-  const ReferenceComparison comparison = compareWithReference(image, options.reference, options.referenceThreshold);
+  const ReferenceComparison comparison = compareWithReference(image, options.reference, options.referenceSettings);
   if (comparison.baselineMissing)
   {
     written(writePngFile(options.reference, image));
@@ -113,7 +113,7 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
   }
   if (!options.quiet)
   {
-    std::cout << "reference error " << comparison.error << " (threshold " << options.referenceThreshold
+    std::cout << "reference error " << comparison.error << " (threshold " << options.referenceSettings.threshold
               << "): " << (comparison.matches ? "match" : "MISMATCH") << "\n";
   }
   if (comparison.matches)

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -96,6 +97,9 @@ struct Texts
   std::string cameraViewUp;
   std::string cameraViewAngle;
   std::string maxTexturePixels;
+  std::string referenceMetric = "vtk";
+  std::string referenceThreshold;
+  std::string referenceTolerance;
 };
 
 std::int64_t parseMaxTexturePixels(const std::string& text)
@@ -171,9 +175,32 @@ void convert(const Texts& texts, Options& options)
     options.camera.viewAngle = (*degrees)[0];
   }
   checkCamera(options.camera);
-  if (options.referenceThreshold < 0)
+  ReferenceSettings& reference = options.referenceSettings;
+  const auto metric = parseMetric(texts.referenceMetric);
+  if (!metric)
   {
-    usageError("--reference-threshold: expected a number of at least 0");
+    usageError("--reference-metric: unknown metric '" + texts.referenceMetric + "' (expected vtk, ssim or pixels)");
+  }
+  reference.metric = *metric;
+  reference.threshold = defaultThreshold(*metric);
+  if (!texts.referenceThreshold.empty())
+  {
+    const auto threshold = parseNumbers(texts.referenceThreshold, 1);
+    if (!threshold || (*threshold)[0] < 0)
+    {
+      usageError("--reference-threshold: expected a number of at least 0, got '" + texts.referenceThreshold + "'");
+    }
+    reference.threshold = (*threshold)[0];
+  }
+  if (!texts.referenceTolerance.empty())
+  {
+    const auto tolerance = parseNumbers(texts.referenceTolerance, 1);
+    if (!tolerance || !inside((*tolerance)[0], { 0, 255 }) || std::floor((*tolerance)[0]) != (*tolerance)[0])
+    {
+      usageError(
+        "--reference-tolerance: expected a whole number from 0 to 255, got '" + texts.referenceTolerance + "'");
+    }
+    reference.tolerance = static_cast<int>((*tolerance)[0]);
   }
   if (!texts.maxTexturePixels.empty())
   {
@@ -218,10 +245,13 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--camera-view-angle", texts.cameraViewAngle, "camera view angle in degrees");
   app.add_option(
     "--reference", options.reference, "compare the render with this baseline PNG; exit 4 when they differ");
-  app
-    .add_option(
-      "--reference-threshold", options.referenceThreshold, "the largest error that still matches (see README)")
+  app.add_option("--reference-metric", texts.referenceMetric, "how to compare: vtk, ssim or pixels")
     ->capture_default_str();
+  app.add_option("--reference-threshold", texts.referenceThreshold,
+    "the largest score that still matches (default: the metric's, see README)");
+  app.add_option("--reference-tolerance", texts.referenceTolerance,
+    "pixels metric: a pixel counts when a channel differs by more than this (0 to 255, default " +
+      std::to_string(defaultTolerance) + ")");
   app.add_option("--max-texture-pixels", texts.maxTexturePixels,
     "refuse maps larger than this many pixels, before decoding (default " + std::to_string(options.maxTexturePixels) +
       ", 16384x16384)");

@@ -3,6 +3,7 @@
 #define LabOptions_h
 
 #include "LabBackend.h"
+#include "LabReference.h"
 #include "LabScene.h"
 #include "LabShadingModel.h"
 #include "vtkLabOBJImporter.h"
@@ -28,7 +29,7 @@ struct Options
   std::vector<LightParameters> lights; // given: they replace the scene's
   CameraSpec camera;                   // each part given replaces the scene's
   std::string reference;               // a baseline PNG to compare the render with
-  double referenceThreshold = 0.001;
+  ReferenceSettings referenceSettings; // its threshold is the metric's default unless given
   std::int64_t maxTexturePixels = vtkLabOBJImporter::DefaultMaxTexturePixels; // a larger map is refused
   std::string textureRoot; // given: maps only from inside this folder
   bool verbose = false;

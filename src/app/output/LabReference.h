@@ -2,6 +2,8 @@
 #ifndef LabReference_h
 #define LabReference_h
 
+#include "LabMetrics.h"
+
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
 
@@ -9,21 +11,32 @@
 
 namespace lablight
 {
+/// How a render is compared: the metric, its threshold (the largest score that still
+/// matches) and the pixels metric's per-channel tolerance.
+struct ReferenceSettings
+{
+  Metric metric = Metric::Vtk;
+  double threshold = defaultThreshold(Metric::Vtk);
+  int tolerance = defaultTolerance;
+};
+
 struct ReferenceComparison
 {
   bool baselineMissing = false;
-  double error = 1; // see compareWithReference
+  double error = 1; // the metric's score (LabMetrics.h)
   bool matches = false;
   bool unreadable = false;                  // the baseline is no PNG that can be read
   std::string problem;                      // why the images could not be compared, or empty
-  vtkSmartPointer<vtkImageData> difference; // VTK's difference image, when compared
+  vtkSmartPointer<vtkImageData> difference; // the heat map (LabDifferenceImage.h), when compared
 };
 
-/// The error is vtkImageDifference's thresholded error (per-channel differences below
-/// 16/255 ignored, a 3x3 average and a shift of up to 2 pixels allowed, so anti-aliased
-/// edges do not count) divided by the number of pixels: 0 for identical images, 1 at
-/// most. The render matches when its error is at most `threshold`.
-ReferenceComparison compareWithReference(vtkImageData* render, const std::string& baseline, double threshold);
+/// Compares two images (8-bit, any number of channels: a grey or RGBA one is compared as
+/// RGB); images of different sizes do not match, with the sizes in `problem`.
+ReferenceComparison compareImages(vtkImageData* render, vtkImageData* baseline, const ReferenceSettings& settings);
+
+/// Reads the baseline PNG and compares the render with it.
+ReferenceComparison compareWithReference(
+  vtkImageData* render, const std::string& baseline, const ReferenceSettings& settings);
 }
 
 #endif
