@@ -4,6 +4,11 @@ lablight_add_test_program(test_scene test_scene.cxx)
 target_link_libraries(test_scene PRIVATE LabLightApp)
 add_test(NAME test_scene COMMAND test_scene)
 
+# The --reference metrics and the difference heat map on constructed image pairs.
+lablight_add_test_program(test_reference_metrics test_reference_metrics.cxx)
+target_link_libraries(test_reference_metrics PRIVATE LabLightApp)
+add_test(NAME test_reference_metrics COMMAND test_reference_metrics)
+
 lablight_add_test_program(test_lablight_import test_lablight_import.cxx)
 add_dependencies(test_lablight_import lablight)
 add_test(NAME test_lablight_import COMMAND test_lablight_import)

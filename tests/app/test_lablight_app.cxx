@@ -209,3 +209,45 @@ TEST(App, ReferenceMatchesMismatchesAndMakesNewBaselines)
   EXPECT_EQ(resized.exitCode, 4);
   EXPECT_NE(resized.err.find("the render is 100x100, the baseline 320x180"), std::string::npos) << resized.err;
 }
+
+TEST(App, ReferenceMetricsTheirDefaultThresholdsAndTheirMistakes)
+{
+  const std::string scene = scenes + "lab-flat.json";
+  const std::string baseline = out("metric-baseline.png");
+  ASSERT_EQ(runHeadless({ scene, "--output", baseline }).exitCode, 0);
+  const labtest::Run ssim = runHeadless({ scene, "--reference", baseline, "--reference-metric", "ssim" });
+  EXPECT_EQ(ssim.exitCode, 0) << ssim.err;
+  EXPECT_EQ(ssim.out, "reference error 0 (threshold 0.12): match\n");
+  const labtest::Run pixels = runHeadless({ scene, "--reference", baseline, "--reference-metric", "pixels" });
+  EXPECT_EQ(pixels.out, "reference error 0 (threshold 0.15): match\n");
+
+  // Maps off: about a fifth of the SSIM lost on this scene (README), above the default.
+  const std::string render = out("metric-no-maps.png");
+  const std::string heat = out("metric-no-maps.diff.png");
+  const labtest::Run noMaps =
+    runHeadless({ scene, "--reference", baseline, "--reference-metric", "ssim", "--no-maps", "--output", render });
+  EXPECT_EQ(noMaps.exitCode, 4);
+  EXPECT_NE(noMaps.out.find("(threshold 0.12): MISMATCH"), std::string::npos) << noMaps.out;
+  ASSERT_TRUE(fs::exists(heat));
+  const labtest::Image map = labtest::readPng(heat);
+  EXPECT_EQ(map.width, 320);
+  EXPECT_GT(labtest::fractionDifferent(map, labtest::readPng(baseline), 16), 0.05) << "the heat map is no copy";
+  // A pixel off by 1 counts under a tolerance of 0 only.
+  const labtest::Run strict = runHeadless({ scene, "--reference", baseline, "--reference-metric", "pixels",
+    "--reference-tolerance", "0", "--reference-threshold", "0", "--light", "dir:0,-1,0:color=0.99,0.99,0.99" });
+  EXPECT_EQ(strict.exitCode, 4) << strict.out;
+
+  const auto refused = [&](std::vector<std::string> options, const std::string& line)
+  {
+    options.insert(options.begin(), { scene, "--reference", baseline });
+    const labtest::Run run = runHeadless(options);
+    EXPECT_EQ(run.exitCode, 2) << line;
+    EXPECT_EQ(run.err, "lablight: " + line + "\n");
+  };
+  refused({ "--reference-metric", "psnr" }, "--reference-metric: unknown metric 'psnr' (expected vtk, ssim or pixels)");
+  refused(
+    { "--reference-tolerance", "256" }, "--reference-tolerance: expected a whole number from 0 to 255, got '256'");
+  refused(
+    { "--reference-tolerance", "1.5" }, "--reference-tolerance: expected a whole number from 0 to 255, got '1.5'");
+  refused({ "--reference-threshold", "-1" }, "--reference-threshold: expected a number of at least 0, got '-1'");
+}

@@ -32,10 +32,12 @@ double defaultThreshold(Metric metric)
 {
   switch (metric)
   {
+    // Each passes every 1-pixel camera shift and 2% light change measured, and fails every
+    // missing map (README, Regression testing).
     case Metric::Ssim:
-      return 0.01;
+      return 0.12;
     case Metric::Pixels:
-      return 0.01;
+      return 0.15;
     case Metric::Vtk:
       break;
   }
