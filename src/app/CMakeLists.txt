@@ -1,8 +1,16 @@
 # The application's layers, apart from main(), so that tests can reach them:
 # cli/ (the command line), scene/ (scene files and building them in VTK), output/ (PNG
-# files and baselines), viewer/ (the window and its keys).
+# files and baselines), viewer/ (the window and its keys), batch/ (--batch: manifests, one
+# process a case, the reports).
 add_library(LabLightApp STATIC
   LabValueRanges.cxx
+  batch/LabBatch.cxx
+  batch/LabBatchRun.cxx
+  batch/LabChildProcess.cxx
+  batch/LabHtmlReport.cxx
+  batch/LabJsonReport.cxx
+  batch/LabJunitReport.cxx
+  batch/LabManifest.cxx
   cli/LabLightOption.cxx
   cli/LabNumbers.cxx
   cli/LabOptions.cxx
@@ -22,7 +30,7 @@ add_library(LabLightApp STATIC
   vtkLabOutputWindow.cxx)
 target_include_directories(LabLightApp PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/scene
-  ${CMAKE_CURRENT_SOURCE_DIR}/output ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+  ${CMAKE_CURRENT_SOURCE_DIR}/output ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${CMAKE_CURRENT_SOURCE_DIR}/batch)
 # Baselines are read with the import module's safe PNG decoder (LabImageFile.h).
 target_link_libraries(LabLightApp
   PUBLIC LabLight::Import LabLight::Shading LabLight::Context ${VTK_LIBRARIES}

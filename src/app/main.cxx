@@ -1,5 +1,6 @@
 // lablight: meshes and scenes under the lab's lighting, in a window or straight to a PNG.
 #include "LabBackend.h"
+#include "LabBatch.h"
 #include "LabError.h"
 #include "LabExitCode.h"
 #include "LabOSMesa.h"
@@ -144,6 +145,14 @@ int run(int argc, char** argv)
     return *stop;
   }
   vtkLabOutputWindow::Install(options.verbose);
+  if (!options.batch.empty())
+  {
+    std::error_code error;
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
+    return runBatch(options.batch,
+      { self.empty() ? argv[0] : self, options.report, options.jobs, options.updateBaselines,
+        backendName(options.backend), options.quiet });
+  }
   const bool onScreen = options.output.empty() && options.reference.empty();
   if (onScreen && !(options.backend == Backend::Auto || options.backend == Backend::X))
   {

@@ -113,6 +113,35 @@ std::int64_t parseMaxTexturePixels(const std::string& text)
   return pixels;
 }
 
+// --batch goes with --report, and with no single render's FILE, --output or --reference.
+void checkBatch(const Options& options)
+{
+  if (options.batch.empty())
+  {
+    if (!options.report.empty() || options.updateBaselines || options.jobs != 1)
+    {
+      usageError(std::string(!options.report.empty() ? "--report"
+                     : options.updateBaselines       ? "--update-baselines"
+                                                     : "-j") +
+        " goes with --batch");
+    }
+    return;
+  }
+  if (options.report.empty())
+  {
+    usageError("--batch: give --report DIR too");
+  }
+  if (!options.files.empty() || !options.output.empty() || !options.reference.empty())
+  {
+    usageError(
+      "--batch: the manifest names each case's files, output and baseline; give no FILE, --output or --reference");
+  }
+  if (options.jobs < 1 || options.jobs > 256)
+  {
+    usageError("-j: expected 1 to 256 cases at once");
+  }
+}
+
 void convert(const Texts& texts, Options& options)
 {
   parseResolution(texts.resolution, options.width, options.height);
@@ -188,7 +217,7 @@ void convert(const Texts& texts, Options& options)
     const auto threshold = parseNumbers(texts.referenceThreshold, 1);
     if (!threshold || (*threshold)[0] < 0)
     {
-      usageError("--reference-threshold: expected a number of at least 0, got '" + texts.referenceThreshold + "'");
+      usageError("--reference-threshold: expected a number of at least 0");
     }
     reference.threshold = (*threshold)[0];
   }
@@ -215,6 +244,7 @@ void convert(const Texts& texts, Options& options)
   {
     usageError("--verbose and --quiet: give one of them");
   }
+  checkBatch(options);
 }
 }
 
@@ -257,6 +287,10 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
       ", 16384x16384)");
   app.add_option("--texture-root", options.textureRoot,
     "read maps only from inside this folder (links and .. resolved), for untrusted models");
+  app.add_option("--batch", options.batch, "run the cases of this manifest (see README), each in its own process");
+  app.add_option("--report", options.report, "with --batch: write report.json, junit.xml and index.html here");
+  app.add_option("-j,--jobs", options.jobs, "with --batch: cases run at once")->capture_default_str();
+  app.add_flag("--update-baselines", options.updateBaselines, "with --batch: write the renders as the new baselines");
   app.add_flag("--verbose", options.verbose, "print what VTK and LabLight report");
   app.add_flag("--quiet", options.quiet, "print errors only");
   app.set_version_flag("--version", std::string("lablight ") + LABLIGHT_VERSION);

@@ -34,6 +34,10 @@ struct Options
   std::string textureRoot; // given: maps only from inside this folder
   bool verbose = false;
   bool quiet = false;
+  std::string batch;            // a manifest: run its cases instead of one render
+  std::string report;           // the batch's report folder
+  int jobs = 1;                 // cases run at once
+  bool updateBaselines = false; // the batch writes its renders as the baselines
 };
 
 /// The largest image --resolution may ask for (8192x8192): the framebuffers and the

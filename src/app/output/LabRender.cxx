@@ -118,8 +118,11 @@ std::string PngOutput::write(vtkImageData* image)
   {
     return this->Path + ": writing the PNG failed";
   }
-  const unsigned char* data = bytes->GetPointer(0);
-  const size_t size = static_cast<size_t>(bytes->GetNumberOfValues());
+  return this->writeBytes(bytes->GetPointer(0), static_cast<size_t>(bytes->GetNumberOfValues()));
+}
+
+std::string PngOutput::writeBytes(const unsigned char* data, size_t size)
+{
   if (this->Anonymous < 0)
   {
     this->Temporary = (folderOf(this->Path) / ("." + fs::path(this->Path).filename().string() + ".XXXXXX")).string();
@@ -186,5 +189,12 @@ std::string writePngFile(const std::string& path, vtkImageData* image)
   PngOutput output(path);
   std::string why = output.reserve();
   return why.empty() ? output.write(image) : why;
+}
+
+std::string writeFileAtomically(const std::string& path, const std::string& bytes)
+{
+  PngOutput output(path);
+  std::string why = output.reserve();
+  return why.empty() ? output.writeBytes(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size()) : why;
 }
 }

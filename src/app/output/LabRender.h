@@ -13,6 +13,9 @@ namespace lablight
 /// Writes the image to a PNG at once, as PngOutput does; returns an error line.
 std::string writePngFile(const std::string& path, vtkImageData* image);
 
+/// Writes any bytes (a report) the same way; returns an error line.
+std::string writeFileAtomically(const std::string& path, const std::string& bytes);
+
 /// Reserves the output PNG before any work: returns an error line when it cannot be
 /// written, or when the target exists and is no regular file (a directory, a device, a
 /// FIFO). The image goes to an anonymous file in the target's folder (O_TMPFILE), given
@@ -30,6 +33,8 @@ public:
   std::string reserve();
   /// Writes the image and puts it in place of the target; returns an error line.
   std::string write(vtkImageData* image);
+  /// Writes these bytes as write does an image's.
+  std::string writeBytes(const unsigned char* data, size_t size);
 
 private:
   std::string Path;
