@@ -46,6 +46,11 @@ foreach(scene ${lablight_scenes})
   set_tests_properties(scene.${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endforeach()
 
+# lablight --batch: statuses, exit codes, the three reports, --update-baselines, bad manifests.
+add_test(NAME test_batch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.py
+  $<TARGET_FILE:lablight> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/out)
+set_tests_properties(test_batch PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
 # Mutated OBJ, MTL, scene, PNG and JPEG files never crash or hang lablight: a fixed smoke set
 # (seed 1) here; the long mode by hand: tests/app/mutation.py build/bin/lablight --seconds 600
 add_test(NAME test_mutation COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation.py

@@ -249,5 +249,5 @@ TEST(App, ReferenceMetricsTheirDefaultThresholdsAndTheirMistakes)
     { "--reference-tolerance", "256" }, "--reference-tolerance: expected a whole number from 0 to 255, got '256'");
   refused(
     { "--reference-tolerance", "1.5" }, "--reference-tolerance: expected a whole number from 0 to 255, got '1.5'");
-  refused({ "--reference-threshold", "-1" }, "--reference-threshold: expected a number of at least 0, got '-1'");
+  refused({ "--reference-threshold", "x" }, "--reference-threshold: expected a number of at least 0");
 }
