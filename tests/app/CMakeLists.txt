@@ -34,16 +34,15 @@ target_link_libraries(test_viewer_keys PRIVATE LabLightApp)
 add_test(NAME test_viewer_keys COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:test_viewer_keys>)
 set_tests_properties(test_viewer_keys PROPERTIES RESOURCE_LOCK xvfb)
 
-# Every scene in data/scenes renders headless and matches its baseline (lablight --reference;
-# a missing baseline is written there and the test fails until it is looked at and kept).
+# Every scene in data/scenes renders headless and matches its baseline, through the helper
+# that the package installs (cmake/LabLightTesting.cmake): scene.NAME.egl, .osmesa and .x.
+include(LabLightTesting)
+set(LABLIGHT_EXECUTABLE $<TARGET_FILE:lablight>)
 file(GLOB lablight_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenes/*.json)
-file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/tests/out/scenes)
 foreach(scene ${lablight_scenes})
   get_filename_component(name ${scene} NAME_WE)
-  add_test(NAME scene.${name} COMMAND lablight ${scene} --backend egl --resolution 640,360
-    --output ${PROJECT_BINARY_DIR}/tests/out/scenes/${name}.png
-    --reference ${PROJECT_SOURCE_DIR}/tests/baselines/scenes/${name}.png)
-  set_tests_properties(scene.${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  lablight_add_image_test(NAME scene.${name} SCENE ${scene}
+    BASELINE ${PROJECT_SOURCE_DIR}/tests/baselines/scenes/${name}.png BACKENDS egl osmesa x OPTIONS --resolution 640,360)
 endforeach()
 
 # lablight --batch: statuses, exit codes, the three reports, --update-baselines, bad manifests.

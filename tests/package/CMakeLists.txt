@@ -16,5 +16,10 @@ endforeach()
 add_test(NAME test_embed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_embed.sh ${PROJECT_SOURCE_DIR}
   ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/tests/embed ${Python3_EXECUTABLE} ${LABLIGHT_PYTHON_DESTINATION})
 
-# python3 and the embed example are not built with ASan: they load its runtime first.
-lablight_sanitize_tests(PRELOAD test_python.egl test_python.osmesa test_embed)
+# lablight_add_image_test (cmake/LabLightTesting.cmake) in examples/image-test, against the
+# staged package alone: its tests pass on their baseline and fail on another.
+add_test(NAME test_image_helper COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_image_helper.sh ${PROJECT_SOURCE_DIR}
+  ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/tests/image-helper)
+
+# python3, the embed example and the shell scripts are not built with ASan: they load its runtime first.
+lablight_sanitize_tests(PRELOAD test_python.egl test_python.osmesa test_embed test_image_helper)
