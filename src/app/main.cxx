@@ -3,6 +3,7 @@
 #include "LabBatch.h"
 #include "LabError.h"
 #include "LabExitCode.h"
+#include "LabImageFile.h"
 #include "LabOSMesa.h"
 #include "LabOptions.h"
 #include "LabReference.h"
@@ -84,19 +85,11 @@ void written(const std::string& why)
   }
 }
 
-// Writes the render, compares it with the baseline when asked; returns the exit code, or
-// throws Error.
-int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& output)
+// Compares the image with the baseline; returns the exit code, or throws Error. On a
+// mismatch the image is written (to `render`, unless it is there already) and its heat map
+// beside it.
+int compareAndReport(vtkImageData* image, const Options& options, const std::string& render, bool renderWritten)
 {
-  vtkSmartPointer<vtkImageData> image = snapshot(window);
-  if (!options.output.empty())
-  {
-    written(output.write(image));
-  }
-  if (options.reference.empty())
-  {
-    return exitcode::done;
-  }
   const ReferenceComparison comparison = compareWithReference(image, options.reference, options.referenceSettings);
   if (comparison.baselineMissing)
   {
@@ -121,18 +114,53 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
   {
     return exitcode::done;
   }
-  const std::string render = options.output.empty()
-    ? std::filesystem::path(options.reference).replace_extension(".render.png").string()
-    : options.output;
   const std::string difference = std::filesystem::path(render).replace_extension(".diff.png").string();
-  if (options.output.empty())
+  if (!renderWritten)
   {
     written(writePngFile(render, image));
   }
   written(writePngFile(difference, comparison.difference));
   throw Error(exitcode::referenceMismatch,
-    options.reference + ": the render differs (error " + std::to_string(comparison.error) + "); wrote " + render +
-      " and " + difference);
+    options.reference + ": the render differs (error " + std::to_string(comparison.error) + "); wrote " +
+      (render == options.compare ? difference : render + " and " + difference));
+}
+
+// Writes the render, compares it with the baseline when asked; returns the exit code, or
+// throws Error.
+int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& output)
+{
+  vtkSmartPointer<vtkImageData> image = snapshot(window);
+  if (!options.output.empty())
+  {
+    written(output.write(image));
+  }
+  if (options.reference.empty())
+  {
+    return exitcode::done;
+  }
+  const std::string render = options.output.empty()
+    ? std::filesystem::path(options.reference).replace_extension(".render.png").string()
+    : options.output;
+  return compareAndReport(image, options, render, !options.output.empty());
+}
+
+// --compare PNG: the image read, not rendered, compared as a render would be.
+int compareFile(const Options& options)
+{
+  if (std::string why = fileProblem(options.compare); !why.empty())
+  {
+    throw Error(exitcode::badInput, why);
+  }
+  const DecodedImage decoded = sniffImageFormat(options.compare) == ImageFormat::Png
+    ? decodePng(options.compare, maximumOutputPixels)
+    : DecodedImage{ nullptr, "not a PNG that can be read" };
+  if (!decoded.image)
+  {
+    throw Error(exitcode::badInput,
+      options.compare + ": " +
+        (decoded.tooLarge ? "larger than " + std::to_string(maximumOutputPixels) + " pixels" : decoded.problem));
+  }
+  return compareAndReport(decoded.image, options, options.compare, true);
 }
 }
 
@@ -145,6 +173,10 @@ int run(int argc, char** argv)
     return *stop;
   }
   vtkLabOutputWindow::Install(options.verbose);
+  if (!options.compare.empty())
+  {
+    return compareFile(options);
+  }
   if (!options.batch.empty())
   {
     std::error_code error;

@@ -251,3 +251,26 @@ TEST(App, ReferenceMetricsTheirDefaultThresholdsAndTheirMistakes)
     { "--reference-tolerance", "1.5" }, "--reference-tolerance: expected a whole number from 0 to 255, got '1.5'");
   refused({ "--reference-threshold", "x" }, "--reference-threshold: expected a number of at least 0");
 }
+
+TEST(App, CompareReadsAPngInsteadOfRendering)
+{
+  const std::string baseline = out("compare-baseline.png");
+  const std::string other = out("compare-other.png");
+  ASSERT_EQ(runHeadless({ scenes + "lab-flat.json", "--output", baseline }).exitCode, 0);
+  ASSERT_EQ(runHeadless({ scenes + "lab-flat.json", "--output", other, "--background", "1,1,1" }).exitCode, 0);
+  const labtest::Run same = labtest::runLablight({ "--compare", baseline, "--reference", baseline });
+  EXPECT_EQ(same.exitCode, 0) << same.err;
+  EXPECT_EQ(same.out, "reference error 0 (threshold 0.001): match\n");
+  const std::string heat = out("compare-other.diff.png");
+  const labtest::Run differs =
+    labtest::runLablight({ "--compare", other, "--reference", baseline, "--reference-metric", "ssim" });
+  EXPECT_EQ(differs.exitCode, 4);
+  EXPECT_NE(differs.err.find("); wrote " + heat + "\n"), std::string::npos) << differs.err;
+  EXPECT_EQ(labtest::readPng(heat).width, 320);
+  const labtest::Run usage = labtest::runLablight({ "--compare", other });
+  EXPECT_EQ(usage.exitCode, 2);
+  EXPECT_EQ(usage.err, "lablight: --compare: give --reference BASELINE, and no FILE, --output or --batch\n");
+  const labtest::Run missing = labtest::runLablight({ "--compare", out("none.png"), "--reference", baseline });
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_EQ(missing.err, "lablight: " + out("none.png") + ": no such file\n");
+}

@@ -245,6 +245,11 @@ void convert(const Texts& texts, Options& options)
     usageError("--verbose and --quiet: give one of them");
   }
   checkBatch(options);
+  if (!options.compare.empty() &&
+    (options.reference.empty() || !options.files.empty() || !options.output.empty() || !options.batch.empty()))
+  {
+    usageError("--compare: give --reference BASELINE, and no FILE, --output or --batch");
+  }
 }
 }
 
@@ -287,6 +292,7 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
       ", 16384x16384)");
   app.add_option("--texture-root", options.textureRoot,
     "read maps only from inside this folder (links and .. resolved), for untrusted models");
+  app.add_option("--compare", options.compare, "compare this PNG, not a render, with --reference");
   app.add_option("--batch", options.batch, "run the cases of this manifest (see README), each in its own process");
   app.add_option("--report", options.report, "with --batch: write report.json, junit.xml and index.html here");
   app.add_option("-j,--jobs", options.jobs, "with --batch: cases run at once")->capture_default_str();

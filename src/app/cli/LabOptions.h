@@ -34,6 +34,7 @@ struct Options
   std::string textureRoot; // given: maps only from inside this folder
   bool verbose = false;
   bool quiet = false;
+  std::string compare;          // a PNG compared with --reference instead of a render
   std::string batch;            // a manifest: run its cases instead of one render
   std::string report;           // the batch's report folder
   int jobs = 1;                 // cases run at once
