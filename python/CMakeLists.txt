@@ -16,6 +16,8 @@ foreach(part Import Shading Context)
   set_target_properties(LabLight${part}Python PROPERTIES INSTALL_RPATH "$ORIGIN/${lablight_python_to_lib}")
 endforeach()
 
-configure_file(lablight/__init__.py
-  ${PROJECT_BINARY_DIR}/${LABLIGHT_PYTHON_DESTINATION}/lablight/__init__.py COPYONLY)
-install(FILES lablight/__init__.py DESTINATION ${LABLIGHT_PYTHON_DESTINATION}/lablight)
+# lablight.testing (image regression tests from Python) runs the lablight program beside it.
+foreach(file __init__.py testing.py)
+  configure_file(lablight/${file} ${PROJECT_BINARY_DIR}/${LABLIGHT_PYTHON_DESTINATION}/lablight/${file} COPYONLY)
+  install(FILES lablight/${file} DESTINATION ${LABLIGHT_PYTHON_DESTINATION}/lablight)
+endforeach()

@@ -2,10 +2,11 @@
 # The CTest helper as a project that uses LabLight gets it: installs this build into a
 # staging folder, configures a copy of examples/image-test against it alone, and runs its
 # tests: they pass on its baseline, and fail (with the render and its heat map written)
-# once the baseline is another picture.
-#   test_image_helper.sh SOURCE_DIR BUILD_DIR WORK_DIR
+# once the baseline is another picture; then lablight.testing from the staged package, which
+# finds the staged lablight beside it.
+#   test_image_helper.sh SOURCE_DIR BUILD_DIR WORK_DIR PYTHON PYTHON_SITE_DIR
 set -euo pipefail
-source=$1 build=$2 work=$3
+source=$1 build=$2 work=$3 python=$4 site=$5
 stage=$work/stage
 rm -rf "$work"
 cmake --install "$build" --prefix "$stage" >/dev/null
@@ -26,3 +27,7 @@ for backend in egl osmesa; do
   test -f "$work/build/quad.$backend.png"
   test -f "$work/build/quad.$backend.diff.png"
 done
+unset DISPLAY
+PYTHONPATH="$stage/$site" "$python" -c \
+  "import lablight.testing as t, sys; sys.exit(t.executable() != '$stage/bin/lablight')"
+PYTHONPATH="$stage/$site" "$python" "$source/tests/package/test_python_testing.py" "$work"
