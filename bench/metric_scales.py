@@ -83,13 +83,13 @@ def main():
             scores[change] = [score(program, changed, baseline, m, []) for m in METRICS]
         scores["maps missing"] = [score(program, scene_file, baseline, m, ["--no-maps"]) for m in METRICS]
         scores["same scene again"] = [score(program, scene_file, baseline, m, []) for m in METRICS]
-        for change, values in scores.items():
-            rows.append((name, change, values))
-    print("| scene | change | vtk | ssim | pixels (tolerance 16) |")
-    print("|---|---|---|---|---|")
-    for name, change, values in rows:
-        print(f"| {name} | {change} | " + " | ".join(f"{v:.6f}" for v in values) + " |")
-
+        rows.append((name, scores))
+    changes = ["1 px camera shift", "lights 2% dimmer", "maps missing", "same scene again"]
+    print("| scene | " + " | ".join(changes) + " |")
+    print("|---|" + "---|" * len(changes))
+    for name, scores in rows:
+        print(f"| {name} | " + " | ".join(" / ".join(f"{v:.2g}" for v in scores[c]) for c in changes) + " |")
+    print("\n(each cell: vtk / ssim / pixels with tolerance 16)")
 
 if __name__ == "__main__":
     main()
