@@ -131,15 +131,15 @@ class Batch(unittest.TestCase):
     def test_update_baselines_writes_them_only_when_asked(self):
         manifest = self.folder / "new.json"
         manifest.write_text(json.dumps({"cases": [{"name": "new", "scene": FLAT, "options": SMALL,
-                                                   "baseline": "new.png"}]}))
+                                                   "baseline": "fresh/new.png"}]}))
         missing = lablight("--batch", str(manifest), "--report", str(self.folder / "new-report"))
         self.assertEqual(missing.returncode, 4)
-        self.assertIn("new.png: no baseline", missing.stdout)
-        self.assertFalse((self.folder / "new.png").exists(), "never written without --update-baselines")
+        self.assertIn("fresh/new.png: no baseline", missing.stdout)
+        self.assertFalse((self.folder / "fresh").exists(), "never written without --update-baselines")
         updated = lablight("--batch", str(manifest), "--report", str(self.folder / "new-report"),
                            "--update-baselines")
         self.assertEqual(updated.returncode, 0, updated.stdout)
-        self.assertTrue((self.folder / "new.png").is_file())
+        self.assertTrue((self.folder / "fresh/new.png").is_file(), "its folder made too")
         again = lablight("--batch", str(manifest), "--report", str(self.folder / "new-report"))
         self.assertEqual(again.returncode, 0, again.stdout)
 

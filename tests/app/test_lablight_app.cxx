@@ -274,3 +274,18 @@ TEST(App, CompareReadsAPngInsteadOfRendering)
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_EQ(missing.err, "lablight: " + out("none.png") + ": no such file\n");
 }
+
+TEST(App, TheSameSceneGivesTheSamePixelsEveryTimeOnEachHeadlessBackend)
+{
+  // What every baseline relies on (x is compared with these in test_backends).
+  const labtest::Image first = render("same-egl-0.png", { scenes + "lab8.json" });
+  ASSERT_GT(labtest::luminanceDeviation(first), 10.0) << "blank image";
+  for (const char* backend : { "egl", "osmesa" })
+  {
+    for (int i = 1; i <= 3; ++i)
+    {
+      const labtest::Image again = render("same.png", { scenes + "lab8.json", "--backend", backend });
+      EXPECT_EQ(labtest::maxChannelDifference(first, again), 0) << backend << " render " << i;
+    }
+  }
+}

@@ -94,10 +94,13 @@ public:
   {
     std::error_code error;
     fs::remove_all(this->Folder, error); // nothing left of an earlier run
-    fs::create_directories(this->Folder, error);
-    if (error)
+    for (const fs::path& folder :
+      { this->Folder, this->Settings.updateBaselines ? fs::path(this->Item.baseline).parent_path() : fs::path() })
     {
-      return this->Folder.string() + ": cannot be made (" + error.message() + ")";
+      if (!folder.empty() && !fs::create_directories(folder, error) && error)
+      {
+        return folder.string() + ": cannot be made (" + error.message() + ")";
+      }
     }
     return process.start(
       this->command(), (this->Folder / "stdout.txt").string(), (this->Folder / "stderr.txt").string());

@@ -3,7 +3,7 @@
 #define LabOptions_h
 
 #include "LabBackend.h"
-#include "LabReference.h"
+#include "LabMetrics.h"
 #include "LabScene.h"
 #include "LabShadingModel.h"
 #include "vtkLabOBJImporter.h"

@@ -27,6 +27,15 @@ double defaultThreshold(Metric metric);
 /// The per-channel tolerance of the pixels metric when --reference-tolerance is not given.
 constexpr int defaultTolerance = 16;
 
+/// How a render is compared: the metric, its threshold (the largest score that still
+/// matches) and the pixels metric's per-channel tolerance.
+struct ReferenceSettings
+{
+  Metric metric = Metric::Vtk;
+  double threshold = defaultThreshold(Metric::Vtk);
+  int tolerance = defaultTolerance;
+};
+
 /// The score of two 8-bit RGB images of one size under the metric; `tolerance` (0 to 255)
 /// is used by the pixels metric only.
 double metricScore(Metric metric, vtkImageData* render, vtkImageData* baseline, int tolerance);

@@ -11,15 +11,6 @@
 
 namespace lablight
 {
-/// How a render is compared: the metric, its threshold (the largest score that still
-/// matches) and the pixels metric's per-channel tolerance.
-struct ReferenceSettings
-{
-  Metric metric = Metric::Vtk;
-  double threshold = defaultThreshold(Metric::Vtk);
-  int tolerance = defaultTolerance;
-};
-
 struct ReferenceComparison
 {
   bool baselineMissing = false;
