@@ -45,6 +45,11 @@ foreach(scene ${lablight_scenes})
     BASELINE ${PROJECT_SOURCE_DIR}/tests/baselines/scenes/${name}.png BACKENDS egl osmesa x OPTIONS --resolution 640,360)
 endforeach()
 
+# The batch runner on a stand-in program: crash, timeout (the process group killed), -j.
+lablight_add_test_program(test_batch_run test_batch_run.cxx)
+target_link_libraries(test_batch_run PRIVATE LabLightApp)
+add_test(NAME test_batch_run COMMAND test_batch_run)
+
 # lablight --batch: statuses, exit codes, the three reports, --update-baselines, bad manifests.
 add_test(NAME test_batch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.py
   $<TARGET_FILE:lablight> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/out)
