@@ -164,6 +164,10 @@ class Batch(unittest.TestCase):
             self.assertEqual(run.returncode, 1, text)
             self.assertEqual(run.stderr, f"lablight: {bad}: {line}\n")
         self.assertFalse((self.folder / "never" / "report.json").exists())
+        (self.folder / "a-file").write_text("not a folder")
+        blocked = lablight("--batch", str(self.manifest), "--report", str(self.folder / "a-file"))
+        self.assertEqual((blocked.returncode, blocked.stderr),
+                         (1, f"lablight: {self.folder / 'a-file'}: cannot be made a folder\n"))
         usage = lablight("--batch", str(bad))
         self.assertEqual((usage.returncode, usage.stderr), (2, "lablight: --batch: give --report DIR too\n"))
 
