@@ -28,11 +28,12 @@ PY
 mkdir -p "$work/baselines"
 "$lablight" --batch "$work/manifest.json" --report "$work/update" --update-baselines --quiet
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-seconds() { local start end; start=$(date +%s.%N); "$@" >/dev/null 2>&1 || true; end=$(date +%s.%N); echo "$end - $start" | bc; }
+minus() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f\n", a - b }'; }
+seconds() { local start; start=$(date +%s.%N); "$@" >/dev/null 2>&1 || true; minus "$(date +%s.%N)" "$start"; }
 for jobs in 1 2; do
   echo "-j $jobs: $(seconds "$lablight" --batch "$work/manifest.json" --report "$work/report-j$jobs" -j $jobs) s for 100 cases"
 done
 start=$(for i in $(seq 10); do seconds "$lablight" --version; done | median)
 empty=$(for i in $(seq 10); do seconds "$lablight" "$work/empty.json" --backend egl --resolution 160,90 --output "$work/empty.png"; done | median)
 case=$(for i in $(seq 10); do seconds "$lablight" "$work/scenes/s000.json" --backend egl --resolution 160,90 --output "$work/one.png" --reference "$work/baselines/s000.png"; done | median)
-echo "one case: $case s = process start $start s + context and empty frame $(echo "$empty - $start" | bc) s + import, shaders and render $(echo "$case - $empty" | bc) s"
+echo "one case: $case s = process start $start s + context and empty frame $(minus "$empty" "$start") s + import, shaders and render $(minus "$case" "$empty") s"
