@@ -215,7 +215,7 @@ void convert(const Texts& texts, Options& options)
   if (!texts.referenceThreshold.empty())
   {
     const auto threshold = parseNumbers(texts.referenceThreshold, 1);
-    if (!threshold || (*threshold)[0] < 0)
+    if (!threshold || !((*threshold)[0] >= 0)) // NaN too
     {
       usageError("--reference-threshold: expected a number of at least 0");
     }
