@@ -1,8 +1,10 @@
 // lablight: meshes and scenes under the lab's lighting, in a window or straight to a PNG.
 #include "LabAntiAliasing.h"
 #include "LabBackend.h"
+#include "LabBatch.h"
 #include "LabError.h"
 #include "LabExitCode.h"
+#include "LabImageFile.h"
 #include "LabOSMesa.h"
 #include "LabOptions.h"
 #include "LabReference.h"
@@ -94,20 +96,12 @@ void written(const std::string& why)
   }
 }
 
-// Writes the render, compares it with the baseline when asked; returns the exit code, or
-// throws Error.
-int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& output)
+// Compares the image with the baseline; returns the exit code, or throws Error. On a
+// mismatch the image is written (to `render`, unless it is there already) and its heat map
+// beside it.
+int compareAndReport(vtkImageData* image, const Options& options, const std::string& render, bool renderWritten)
 {
-  vtkSmartPointer<vtkImageData> image = snapshot(window);
-  if (!options.output.empty())
-  {
-    written(output.write(image));
-  }
-  if (options.reference.empty())
-  {
-    return exitcode::done;
-  }
-  const ReferenceComparison comparison = compareWithReference(image, options.reference, options.referenceThreshold);
+  const ReferenceComparison comparison = compareWithReference(image, options.reference, options.referenceSettings);
   if (comparison.baselineMissing)
   {
     written(writePngFile(options.reference, image));
@@ -124,25 +118,60 @@ int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& 
   }
   if (!options.quiet)
   {
-    std::cout << "reference error " << comparison.error << " (threshold " << options.referenceThreshold
+    std::cout << "reference error " << comparison.error << " (threshold " << options.referenceSettings.threshold
               << "): " << (comparison.matches ? "match" : "MISMATCH") << "\n";
   }
   if (comparison.matches)
   {
     return exitcode::done;
   }
-  const std::string render = options.output.empty()
-    ? std::filesystem::path(options.reference).replace_extension(".render.png").string()
-    : options.output;
   const std::string difference = std::filesystem::path(render).replace_extension(".diff.png").string();
-  if (options.output.empty())
+  if (!renderWritten)
   {
     written(writePngFile(render, image));
   }
   written(writePngFile(difference, comparison.difference));
   throw Error(exitcode::referenceMismatch,
-    options.reference + ": the render differs (error " + std::to_string(comparison.error) + "); wrote " + render +
-      " and " + difference);
+    options.reference + ": the render differs (error " + std::to_string(comparison.error) + "); wrote " +
+      (render == options.compare ? difference : render + " and " + difference));
+}
+
+// Writes the render, compares it with the baseline when asked; returns the exit code, or
+// throws Error.
+int writeAndCompare(vtkRenderWindow* window, const Options& options, PngOutput& output)
+{
+  vtkSmartPointer<vtkImageData> image = snapshot(window);
+  if (!options.output.empty())
+  {
+    written(output.write(image));
+  }
+  if (options.reference.empty())
+  {
+    return exitcode::done;
+  }
+  const std::string render = options.output.empty()
+    ? std::filesystem::path(options.reference).replace_extension(".render.png").string()
+    : options.output;
+  return compareAndReport(image, options, render, !options.output.empty());
+}
+
+// --compare PNG: the image read, not rendered, compared as a render would be.
+int compareFile(const Options& options)
+{
+  if (std::string why = fileProblem(options.compare); !why.empty())
+  {
+    throw Error(exitcode::badInput, why);
+  }
+  const DecodedImage decoded = sniffImageFormat(options.compare) == ImageFormat::Png
+    ? decodePng(options.compare, maximumOutputPixels)
+    : DecodedImage{ nullptr, "not a PNG that can be read" };
+  if (!decoded.image)
+  {
+    throw Error(exitcode::badInput,
+      options.compare + ": " +
+        (decoded.tooLarge ? "larger than " + std::to_string(maximumOutputPixels) + " pixels" : decoded.problem));
+  }
+  return compareAndReport(decoded.image, options, options.compare, true);
 }
 }
 
@@ -155,6 +184,18 @@ int run(int argc, char** argv)
     return *stop;
   }
   vtkLabOutputWindow::Install(options.verbose);
+  if (!options.compare.empty())
+  {
+    return compareFile(options);
+  }
+  if (!options.batch.empty())
+  {
+    std::error_code error;
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
+    return runBatch(options.batch,
+      { self.empty() ? argv[0] : self, options.report, options.jobs, options.updateBaselines,
+        backendName(options.backend), options.quiet });
+  }
   const bool onScreen = options.output.empty() && options.reference.empty();
   if (onScreen && !(options.backend == Backend::Auto || options.backend == Backend::X))
   {

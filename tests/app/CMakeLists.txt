@@ -4,6 +4,11 @@ lablight_add_test_program(test_scene test_scene.cxx)
 target_link_libraries(test_scene PRIVATE LabLightApp)
 add_test(NAME test_scene COMMAND test_scene)
 
+# The --reference metrics and the difference heat map on constructed image pairs.
+lablight_add_test_program(test_reference_metrics test_reference_metrics.cxx)
+target_link_libraries(test_reference_metrics PRIVATE LabLightApp)
+add_test(NAME test_reference_metrics COMMAND test_reference_metrics)
+
 lablight_add_test_program(test_lablight_import test_lablight_import.cxx)
 add_dependencies(test_lablight_import lablight)
 add_test(NAME test_lablight_import COMMAND test_lablight_import)
@@ -29,17 +34,26 @@ target_link_libraries(test_viewer_keys PRIVATE LabLightApp)
 add_test(NAME test_viewer_keys COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:test_viewer_keys>)
 set_tests_properties(test_viewer_keys PROPERTIES RESOURCE_LOCK xvfb)
 
-# Every scene in data/scenes renders headless and matches its baseline (lablight --reference;
-# a missing baseline is written there and the test fails until it is looked at and kept).
+# Every scene in data/scenes renders headless and matches its baseline, through the helper
+# that the package installs (cmake/LabLightTesting.cmake): scene.NAME.egl, .osmesa and .x.
+include(LabLightTesting)
+set(LABLIGHT_EXECUTABLE $<TARGET_FILE:lablight>)
 file(GLOB lablight_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenes/*.json)
-file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/tests/out/scenes)
 foreach(scene ${lablight_scenes})
   get_filename_component(name ${scene} NAME_WE)
-  add_test(NAME scene.${name} COMMAND lablight ${scene} --backend egl --resolution 640,360
-    --output ${PROJECT_BINARY_DIR}/tests/out/scenes/${name}.png
-    --reference ${PROJECT_SOURCE_DIR}/tests/baselines/scenes/${name}.png)
-  set_tests_properties(scene.${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  lablight_add_image_test(NAME scene.${name} SCENE ${scene}
+    BASELINE ${PROJECT_SOURCE_DIR}/tests/baselines/scenes/${name}.png BACKENDS egl osmesa x OPTIONS --resolution 640,360)
 endforeach()
+
+# The batch runner on a stand-in program: crash, timeout (the process group killed), -j.
+lablight_add_test_program(test_batch_run test_batch_run.cxx)
+target_link_libraries(test_batch_run PRIVATE LabLightApp)
+add_test(NAME test_batch_run COMMAND test_batch_run)
+
+# lablight --batch: statuses, exit codes, the three reports, --update-baselines, bad manifests.
+add_test(NAME test_batch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_batch.py
+  $<TARGET_FILE:lablight> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/out)
+set_tests_properties(test_batch PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 
 # Mutated OBJ, MTL, scene, PNG and JPEG files never crash or hang lablight: a fixed smoke set
 # (seed 1) here; the long mode by hand: tests/app/mutation.py build/bin/lablight --seconds 600

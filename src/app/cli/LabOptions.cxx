@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -98,6 +99,9 @@ struct Texts
   std::string cameraViewUp;
   std::string cameraViewAngle;
   std::string maxTexturePixels;
+  std::string referenceMetric = "vtk";
+  std::string referenceThreshold;
+  std::string referenceTolerance;
 };
 
 std::int64_t parseMaxTexturePixels(const std::string& text)
@@ -109,6 +113,35 @@ std::int64_t parseMaxTexturePixels(const std::string& text)
     usageError("--max-texture-pixels: expected a positive whole number of pixels, got '" + text + "'");
   }
   return pixels;
+}
+
+// --batch goes with --report, and with no single render's FILE, --output or --reference.
+void checkBatch(const Options& options)
+{
+  if (options.batch.empty())
+  {
+    if (!options.report.empty() || options.updateBaselines || options.jobs != 1)
+    {
+      usageError(std::string(!options.report.empty() ? "--report"
+                     : options.updateBaselines       ? "--update-baselines"
+                                                     : "-j") +
+        " goes with --batch");
+    }
+    return;
+  }
+  if (options.report.empty())
+  {
+    usageError("--batch: give --report DIR too");
+  }
+  if (!options.files.empty() || !options.output.empty() || !options.reference.empty())
+  {
+    usageError(
+      "--batch: the manifest names each case's files, output and baseline; give no FILE, --output or --reference");
+  }
+  if (options.jobs < 1 || options.jobs > 256)
+  {
+    usageError("-j: expected 1 to 256 cases at once");
+  }
 }
 
 void convert(const Texts& texts, Options& options)
@@ -189,9 +222,32 @@ void convert(const Texts& texts, Options& options)
     options.camera.viewAngle = (*degrees)[0];
   }
   checkCamera(options.camera);
-  if (options.referenceThreshold < 0)
+  ReferenceSettings& reference = options.referenceSettings;
+  const auto metric = parseMetric(texts.referenceMetric);
+  if (!metric)
   {
-    usageError("--reference-threshold: expected a number of at least 0");
+    usageError("--reference-metric: unknown metric '" + texts.referenceMetric + "' (expected vtk, ssim or pixels)");
+  }
+  reference.metric = *metric;
+  reference.threshold = defaultThreshold(*metric);
+  if (!texts.referenceThreshold.empty())
+  {
+    const auto threshold = parseNumbers(texts.referenceThreshold, 1);
+    if (!threshold || !((*threshold)[0] >= 0)) // NaN too
+    {
+      usageError("--reference-threshold: expected a number of at least 0");
+    }
+    reference.threshold = (*threshold)[0];
+  }
+  if (!texts.referenceTolerance.empty())
+  {
+    const auto tolerance = parseNumbers(texts.referenceTolerance, 1);
+    if (!tolerance || !inside((*tolerance)[0], { 0, 255 }) || std::floor((*tolerance)[0]) != (*tolerance)[0])
+    {
+      usageError(
+        "--reference-tolerance: expected a whole number from 0 to 255, got '" + texts.referenceTolerance + "'");
+    }
+    reference.tolerance = static_cast<int>((*tolerance)[0]);
   }
   if (!texts.maxTexturePixels.empty())
   {
@@ -205,6 +261,12 @@ void convert(const Texts& texts, Options& options)
   if (options.verbose && options.quiet)
   {
     usageError("--verbose and --quiet: give one of them");
+  }
+  checkBatch(options);
+  if (!options.compare.empty() &&
+    (options.reference.empty() || !options.files.empty() || !options.output.empty() || !options.batch.empty()))
+  {
+    usageError("--compare: give --reference BASELINE, and no FILE, --output or --batch");
   }
 }
 }
@@ -240,15 +302,23 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--camera-view-angle", texts.cameraViewAngle, "camera view angle in degrees");
   app.add_option(
     "--reference", options.reference, "compare the render with this baseline PNG; exit 4 when they differ");
-  app
-    .add_option(
-      "--reference-threshold", options.referenceThreshold, "the largest error that still matches (see README)")
+  app.add_option("--reference-metric", texts.referenceMetric, "how to compare: vtk, ssim or pixels")
     ->capture_default_str();
+  app.add_option("--reference-threshold", texts.referenceThreshold,
+    "the largest score that still matches (default: the metric's, see README)");
+  app.add_option("--reference-tolerance", texts.referenceTolerance,
+    "pixels metric: a pixel counts when a channel differs by more than this (0 to 255, default " +
+      std::to_string(defaultTolerance) + ")");
   app.add_option("--max-texture-pixels", texts.maxTexturePixels,
     "refuse maps larger than this many pixels, before decoding (default " + std::to_string(options.maxTexturePixels) +
       ", 16384x16384)");
   app.add_option("--texture-root", options.textureRoot,
     "read maps only from inside this folder (links and .. resolved), for untrusted models");
+  app.add_option("--compare", options.compare, "compare this PNG, not a render, with --reference");
+  app.add_option("--batch", options.batch, "run the cases of this manifest (see README), each in its own process");
+  app.add_option("--report", options.report, "with --batch: write report.json, junit.xml and index.html here");
+  app.add_option("-j,--jobs", options.jobs, "with --batch: cases run at once")->capture_default_str();
+  app.add_flag("--update-baselines", options.updateBaselines, "with --batch: write the renders as the new baselines");
   app.add_flag("--verbose", options.verbose, "print what VTK and LabLight report");
   app.add_flag("--quiet", options.quiet, "print errors only");
   app.set_version_flag("--version", std::string("lablight ") + LABLIGHT_VERSION);

@@ -5,6 +5,7 @@
 #include "LabAntiAliasing.h"
 #include "LabBackend.h"
 #include "LabColorSpace.h"
+#include "LabMetrics.h"
 #include "LabScene.h"
 #include "LabShadingModel.h"
 #include "vtkLabOBJImporter.h"
@@ -33,11 +34,16 @@ struct Options
   std::vector<LightParameters> lights; // given: they replace the scene's
   CameraSpec camera;                   // each part given replaces the scene's
   std::string reference;               // a baseline PNG to compare the render with
-  double referenceThreshold = 0.001;
+  ReferenceSettings referenceSettings; // its threshold is the metric's default unless given
   std::int64_t maxTexturePixels = vtkLabOBJImporter::DefaultMaxTexturePixels; // a larger map is refused
   std::string textureRoot; // given: maps only from inside this folder
   bool verbose = false;
   bool quiet = false;
+  std::string compare;          // a PNG compared with --reference instead of a render
+  std::string batch;            // a manifest: run its cases instead of one render
+  std::string report;           // the batch's report folder
+  int jobs = 1;                 // cases run at once
+  bool updateBaselines = false; // the batch writes its renders as the baselines
 };
 
 /// The largest image --resolution may ask for (8192x8192): the framebuffers and the
