@@ -2,13 +2,13 @@
 // under the same lights (one directional, two point lights), frames alternating between
 // the two, and for 1 to 32 point lights. 1280x720 on EGL; medians of 25 frames.
 #include "LabBackend.h"
+#include "LabFrameTimer.h"
 #include "LabLights.h"
 #include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkOpenGLRenderWindow.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -17,8 +17,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -68,20 +66,10 @@ struct Bench
     return actor;
   }
 
-  double frameMs()
-  {
-    const auto start = std::chrono::steady_clock::now();
-    window->Render();
-    vtkOpenGLRenderWindow::SafeDownCast(window)->WaitForCompletion();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  }
+  double frameMs() { return labbench::frameMs(window); }
 };
 
-double median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
+using labbench::median;
 
 void addPointLights(vtkRenderer* renderer, int count)
 {
