@@ -10,7 +10,7 @@
  * up to vtkProperty's 128, and whole in vtkLabShading::SHININESS when LabLight::Shading is
  * loaded), d opacity (d = 1: the actor is forced opaque, whatever its map's alpha), Ke
  * emissive factor, and the maps as property textures "diffuseTexture",
- * "specularTexture", "normalTexture" (bump or norm) and "emissiveTexture"; the diffuse
+ * "specularTexture", "normalTex" (bump or norm, with tangents on the mesh), "emissiveTexture" and "alphaTexture" (map_d); the diffuse
  * map is also the actor's texture, which plain VTK shading multiplies in.
  *
  * Faces are ear-clipped (concave ones and holes joined by a bridge included); one of

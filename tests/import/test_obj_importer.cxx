@@ -184,15 +184,18 @@ TEST_F(ObjImporter, MapsGoUnderTheLabsSamplerNames)
   this->write(
     "m.mtl", "newmtl m\nmap_Ks ks.png\nmap_Ke ke.png\nbump -bm 0.5 bump.png\nmap_Kd -s 2 3 1 -o 0.5 0.25 0 kd.png");
   this->write("n.mtl", "newmtl n\nnorm norm.png\nmap_Kd kd.png\n");
-  auto importer = this->importText(
-    std::string("mtllib m.mtl\nmtllib n.mtl\n") + square + "usemtl m\nf 1/1 2/2 3/3\nusemtl n\nf 1/1 3/3 4/4\n");
+  auto importer = this->importText(std::string("mtllib m.mtl\nmtllib n.mtl\n") + square +
+    "vn 0 0 1\nusemtl m\nf 1/1/1 2/2/1 3/3/1\nusemtl n\nf 1/1/1 3/3/1 4/4/1\n");
   ASSERT_EQ(importer->GetImportedActors().size(), 2u) << importer->GetErrorMessage();
   EXPECT_TRUE(importer->GetWarnings().empty()) << labtest::joined(importer->GetWarnings());
   vtkProperty* m = labtest::propertyOf(importer, 0);
-  for (const char* sampler : { "diffuseTexture", "specularTexture", "normalTexture", "emissiveTexture" })
+  // "normalTex": the name VTK's mapper draws a normal map from (with the mesh's tangents).
+  for (const char* sampler : { "diffuseTexture", "specularTexture", "normalTex", "emissiveTexture" })
   {
     EXPECT_NE(m->GetTexture(sampler), nullptr) << sampler;
   }
+  EXPECT_DOUBLE_EQ(m->GetNormalScale(), 0.5) << "-bm";
+  ASSERT_NE(labtest::meshOf(importer, 0)->GetPointData()->GetTangents(), nullptr) << "tangents for the normal map";
   vtkTexture* diffuse = m->GetTexture("diffuseTexture");
   EXPECT_EQ(importer->GetImportedActors()[0]->GetTexture(), diffuse) << "plain VTK shading multiplies the actor's";
   // -s and -o: u' = s u + o.
@@ -203,7 +206,7 @@ TEST_F(ObjImporter, MapsGoUnderTheLabsSamplerNames)
   EXPECT_DOUBLE_EQ(uv[1], 3.25);
   // kd.png is read once: the other material's texture (no transform) shares its image.
   vtkProperty* n = labtest::propertyOf(importer, 1);
-  ASSERT_NE(n->GetTexture("normalTexture"), nullptr);
+  ASSERT_NE(n->GetTexture("normalTex"), nullptr);
   ASSERT_NE(n->GetTexture("diffuseTexture"), nullptr);
   EXPECT_NE(n->GetTexture("diffuseTexture"), diffuse);
   EXPECT_EQ(n->GetTexture("diffuseTexture")->GetInput(), diffuse->GetInput());
@@ -212,6 +215,35 @@ TEST_F(ObjImporter, MapsGoUnderTheLabsSamplerNames)
   vtkPolyData* mesh = labtest::meshOf(importer, 0);
   ASSERT_NE(mesh->GetPointData()->GetTCoords(), nullptr);
   EXPECT_STREQ(mesh->GetPointData()->GetTCoords()->GetName(), "TextureCoordinates");
+}
+
+// A normal map needs texture coordinates and vertex normals, and colour: a one-channel bump
+// map is a height map, not drawn. Each is one warning, and the material goes on without it.
+TEST_F(ObjImporter, NormalMapsThatCannotBeDrawnAreWarnings)
+{
+  this->image("norm.png", 200);
+  vtkNew<vtkImageData> grey;
+  grey->SetDimensions(2, 2, 1);
+  grey->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  std::fill_n(static_cast<std::uint8_t*>(grey->GetScalarPointer()), 4, std::uint8_t(128));
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(grey);
+  writer->SetFileName((this->Folder / "height.png").string().c_str());
+  writer->Write();
+  this->write("m.mtl", "newmtl flat\nnorm norm.png\nnewmtl height\nbump height.png\n");
+  auto noTexCoords = this->importText(std::string("mtllib m.mtl\n") + square + "usemtl flat\nf 1 2 3\n");
+  ASSERT_EQ(noTexCoords->GetImportedActors().size(), 1u) << noTexCoords->GetErrorMessage();
+  EXPECT_EQ(noTexCoords->GetWarnings(),
+    std::vector<std::string>{ "model.obj: material 'flat': norm 'norm.png' needs texture coordinates and vertex "
+                              "normals; the geometric normal is used" });
+  EXPECT_EQ(labtest::propertyOf(noTexCoords, 0)->GetTexture("normalTex"), nullptr);
+  auto height =
+    this->importText(std::string("mtllib m.mtl\n") + square + "vn 0 0 1\nusemtl height\nf 1/1/1 3/3/1 4/4/1\n");
+  ASSERT_EQ(height->GetImportedActors().size(), 1u) << height->GetErrorMessage();
+  EXPECT_EQ(height->GetWarnings(),
+    std::vector<std::string>{ "model.obj: material 'height': bump 'height.png' is a height map (one channel), which "
+                              "is not drawn; the geometric normal is used" });
+  EXPECT_EQ(labtest::propertyOf(height, 0)->GetTexture("normalTex"), nullptr);
 }
 
 TEST_F(ObjImporter, OneImageSharedByMaterials)

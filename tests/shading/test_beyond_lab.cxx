@@ -10,11 +10,14 @@
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
 #include <vtkLight.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataTangents.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTexture.h>
+#include <vtkTriangleFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -213,4 +216,45 @@ TEST(BeyondTheLab, SRGBColourSpace)
     labtest::offBy(image, x, y,
       labref::shade(labtest::eyePoint(x, y), { 0, 0, 1 }, material, oneLightOf(light), labref::Model::BlinnPhong)),
     10);
+}
+
+// A uniform normal map tilting the quad's normal 30 degrees about its v axis: the quad
+// shades like the tilted normal (VTK's normal-map code, from the mesh's tangents, feeds the
+// lab's lighting).
+TEST(BeyondTheLab, NormalMapTiltsTheNormal)
+{
+  labtest::Checker map;
+  map.even = map.odd = { 191, 128, 238 }; // (sin 30, 0, cos 30) as a texel, (n + 1) / 2
+  const glm::dvec3 n = glm::normalize(glm::dvec3(map.even) / 255.0 * 2.0 - 1.0);
+  const lablight::LightParameters light = lablight::directionalLight({ -0.6, -0.2, -1 }, { 0.8, 0.8, 0.8 });
+  labref::Material material;
+  material.base = { 0.7, 0.6, 0.5 };
+  for (Shading shading : { Shading::Lab, Shading::Attached })
+  {
+    labtest::FeatureScene scene = labtest::featureScene(shading,
+      [&](vtkRenderer* r)
+      {
+        r->AddLight(lablight::makeLight(light));
+        vtkNew<vtkTriangleFilter> triangles; // vtkPolyDataTangents takes triangles
+        triangles->SetInputData(labtest::featureQuad());
+        triangles->Update();
+        vtkPolyData* quad = triangles->GetOutput();
+        vtkNew<vtkPolyDataTangents> tangents;
+        tangents->SetInputData(quad);
+        tangents->ComputeCellTangentsOff();
+        tangents->Update();
+        quad->GetPointData()->SetTangents(tangents->GetOutput()->GetPointData()->GetTangents());
+        auto actor = labtest::featureActor(quad, material.base);
+        actor->GetProperty()->SetTexture("normalTex", labtest::makeCheckerTexture(map));
+        r->AddActor(actor);
+      });
+    ASSERT_TRUE(scene.window);
+    const Image image = labtest::grab(scene.window);
+    const int x = 70, y = 55;
+    const glm::dvec3 p = labtest::eyePoint(x, y);
+    const glm::dvec3 tilted = labref::shade(p, n, material, oneLightOf(light), labref::Model::BlinnPhong);
+    const glm::dvec3 flat = labref::shade(p, { 0, 0, 1 }, material, oneLightOf(light), labref::Model::BlinnPhong);
+    ASSERT_GT(glm::length(tilted - flat) * 255, 10.0) << "a tilt that shows";
+    EXPECT_LE(labtest::offBy(image, x, y, tilted), tolerance) << labtest::shadingName(shading);
+  }
 }

@@ -1,17 +1,22 @@
 #include "LabActorMaker.h"
 
 #include <vtkActor.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationDoubleKey.h>
 #include <vtkInformationDoubleVectorKey.h>
 #include <vtkInformationKeyLookup.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataTangents.h>
 #include <vtkProperty.h>
 #include <vtkTexture.h>
 
 #include <algorithm>
+#include <cstring>
 #include <utility>
 
 namespace fs = std::filesystem;
@@ -32,8 +37,9 @@ struct MapSlot
 const MapSlot mapSlots[] = {
   { "map_Kd", "diffuseTexture", &tinyobj::material_t::diffuse_texname, &tinyobj::material_t::diffuse_texopt },
   { "map_Ks", "specularTexture", &tinyobj::material_t::specular_texname, &tinyobj::material_t::specular_texopt },
-  { "bump", "normalTexture", &tinyobj::material_t::bump_texname, &tinyobj::material_t::bump_texopt },
-  { "norm", "normalTexture", &tinyobj::material_t::normal_texname, &tinyobj::material_t::normal_texopt },
+  // "normalTex": the name VTK's polydata mapper draws a normal map from, for any lighting.
+  { "bump", "normalTex", &tinyobj::material_t::bump_texname, &tinyobj::material_t::bump_texopt },
+  { "norm", "normalTex", &tinyobj::material_t::normal_texname, &tinyobj::material_t::normal_texopt },
   { "map_Ke", "emissiveTexture", &tinyobj::material_t::emissive_texname, &tinyobj::material_t::emissive_texopt },
   { "map_d", "alphaTexture", &tinyobj::material_t::alpha_texname, &tinyobj::material_t::alpha_texopt },
 };
@@ -90,9 +96,19 @@ vtkSmartPointer<vtkActor> ActorMaker::make(vtkPolyData* mesh, const Material& ma
     {
       continue;
     }
-    if (vtkTexture* texture = this->map(values.name, slot.key, name, material.folder, values.*slot.options))
+    vtkTexture* texture = this->map(values.name, slot.key, name, material.folder, values.*slot.options);
+    const bool normalMap = std::strcmp(slot.sampler, "normalTex") == 0;
+    if (texture && normalMap && !this->readyForNormalMap(mesh, texture, values.name, slot.key, name))
+    {
+      continue;
+    }
+    if (texture)
     {
       property->SetTexture(slot.sampler, texture);
+      if (normalMap)
+      {
+        property->SetNormalScale((values.*slot.options).bump_multiplier); // -bm
+      }
       if (slot.file == &tinyobj::material_t::diffuse_texname)
       {
         actor->SetTexture(texture); // what plain VTK shading multiplies in
@@ -100,6 +116,39 @@ vtkSmartPointer<vtkActor> ActorMaker::make(vtkPolyData* mesh, const Material& ma
     }
   }
   return actor;
+}
+
+bool ActorMaker::readyForNormalMap(
+  vtkPolyData* mesh, vtkTexture* map, const std::string& material, const char* key, const std::string& name)
+{
+  const std::string where = "material '" + material + "': " + key + " '" + name + "' ";
+  auto* image = vtkImageData::SafeDownCast(map->GetInput());
+  if (!image || image->GetNumberOfScalarComponents() < 3)
+  {
+    this->Report.warning(0, where + "is a height map (one channel), which is not drawn; the geometric normal is used");
+    return false;
+  }
+  vtkDataArray* tcoords = mesh->GetPointData()->GetTCoords();
+  if (!tcoords || tcoords->GetNumberOfComponents() != 2 || !mesh->GetPointData()->GetNormals())
+  {
+    this->Report.warning(0, where + "needs texture coordinates and vertex normals; the geometric normal is used");
+    return false;
+  }
+  if (!mesh->GetPointData()->GetTangents()) // once per mesh, which all its copies share
+  {
+    // Of the triangles alone (the filter takes nothing else), on the mesh's own points.
+    vtkNew<vtkPolyData> triangles;
+    triangles->SetPoints(mesh->GetPoints());
+    triangles->SetPolys(mesh->GetPolys());
+    triangles->GetPointData()->SetNormals(mesh->GetPointData()->GetNormals());
+    triangles->GetPointData()->SetTCoords(tcoords);
+    vtkNew<vtkPolyDataTangents> tangents;
+    tangents->SetInputData(triangles);
+    tangents->ComputeCellTangentsOff();
+    tangents->Update();
+    mesh->GetPointData()->SetTangents(tangents->GetOutput()->GetPointData()->GetTangents());
+  }
+  return true;
 }
 
 vtkTexture* ActorMaker::map(const std::string& material, const char* key, const std::string& name,
