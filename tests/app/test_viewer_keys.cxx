@@ -86,6 +86,23 @@ TEST_F(ViewerKeys, MSwitchesTheMaps)
   EXPECT_NE(this->viewer->legend().find("maps off"), std::string::npos);
 }
 
+TEST_F(ViewerKeys, DSwitchesShadowsAndGTheColourSpace)
+{
+  this->press("d", 'd');
+  EXPECT_TRUE(this->viewer->shadows());
+  EXPECT_TRUE(this->changed()) << "the crates' shadows";
+  EXPECT_NE(this->viewer->legend().find("shadows"), std::string::npos);
+  this->press("d", 'd');
+  EXPECT_FALSE(this->viewer->shadows());
+  EXPECT_EQ(labtest::maxChannelDifference(this->before, labtest::grab(this->window)), 0);
+  this->press("g", 'g');
+  EXPECT_EQ(this->viewer->colorSpace(), lablight::ColorSpace::SRGB);
+  EXPECT_TRUE(this->changed());
+  EXPECT_NE(this->viewer->legend().find("sRGB"), std::string::npos);
+  this->press("g", 'g');
+  EXPECT_EQ(labtest::maxChannelDifference(this->before, labtest::grab(this->window)), 0);
+}
+
 TEST_F(ViewerKeys, DigitsSwitchLightsAndTheirMarkers)
 {
   ASSERT_EQ(this->viewer->lightCount(), 3u);
