@@ -8,7 +8,7 @@ lablight_add_test_program(test_lab_presets test_lab_presets.cxx)
 add_test(NAME test_lab_presets COMMAND test_lab_presets)
 
 lablight_add_test_program(test_lab_figures test_lab_figures.cxx)
-target_link_libraries(test_lab_figures PRIVATE LabLightingReference)
+target_link_libraries(test_lab_figures PRIVATE LabLightingReference LabLightApp) # lablight's --reference
 lablight_add_backend_test(test_lab_figures)
 
 lablight_add_test_program(test_attached_shading test_attached_shading.cxx)

@@ -4,11 +4,15 @@
 // build/test-output/ to be looked at (and copied in, when it is right).
 #include "LabCheckerTexture.h"
 #include "LabLights.h"
+#include "LabReference.h"
+#include "LabRender.h"
+#include "LabSnapshot.h"
 #include "LabTestSupport.h"
 #include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
 #include <vtkProperty.h>
@@ -111,6 +115,9 @@ vtkSmartPointer<vtkRenderer> floorUnderALowLight(lablight::ShadingModel model, d
   return renderer;
 }
 
+// Compared as lablight --reference compares (LabReference.h), with the pixels metric: all
+// three backends rasterise with the same llvmpipe and agree pixel for pixel, so 0.1% of
+// pixels off by more than 2/255 only forgives a few edge pixels.
 void expectMatchesBaseline(const std::string& name, const std::vector<vtkSmartPointer<vtkRenderer>>& renderers)
 {
   auto window = labtest::startWindow(width, height);
@@ -119,30 +126,27 @@ void expectMatchesBaseline(const std::string& name, const std::vector<vtkSmartPo
   {
     window->AddRenderer(renderer);
   }
-  const labtest::Image image = labtest::grab(window);
-  ASSERT_EQ(image.width, width);
-  ASSERT_GT(labtest::luminanceDeviation(image), 5.0) << "the image is blank";
+  ASSERT_GT(labtest::luminanceDeviation(labtest::grab(window)), 5.0) << "the image is blank";
+  const vtkSmartPointer<vtkImageData> image = lablight::snapshot(window);
 
   const std::string baseline = labtest::sourcePath("tests/baselines/" + name + ".png");
   std::filesystem::create_directories(labtest::binaryPath("test-output"));
   const std::string output =
-    labtest::binaryPath("test-output/" + name + "." + lablight::backendName(labtest::backendUnderTest()) + ".png");
-  if (!std::filesystem::exists(baseline))
+    labtest::binaryPath("test-output/" + name + "." + lablight::backendName(labtest::backendUnderTest()));
+  const lablight::ReferenceComparison comparison =
+    lablight::compareWithReference(image, baseline, { lablight::Metric::Pixels, 0.001, 2 });
+  if (!comparison.matches)
   {
-    labtest::writePng(image, output);
-    FAIL() << "no baseline " << baseline << ": look at " << output << " and copy it there";
+    EXPECT_EQ(lablight::writePngFile(output + ".png", image), "");
+    if (comparison.difference)
+    {
+      EXPECT_EQ(lablight::writePngFile(output + ".diff.png", comparison.difference), "");
+    }
   }
-  const labtest::Image expected = labtest::readPng(baseline);
-  ASSERT_EQ(expected.width, width);
-  ASSERT_EQ(expected.height, height);
-  // All three backends rasterise with the same llvmpipe and agree pixel for pixel; the
-  // margin (0.1% of pixels off by more than 2/255) only forgives a few edge pixels.
-  const double different = labtest::fractionDifferent(image, expected, 2);
-  if (different > 0.001)
-  {
-    labtest::writePng(image, output);
-  }
-  EXPECT_LE(different, 0.001) << name << ": " << 100 * different << "% of pixels differ; see " << output;
+  ASSERT_FALSE(comparison.baselineMissing)
+    << "no baseline " << baseline << ": look at " << output << ".png and copy it there";
+  EXPECT_TRUE(comparison.matches) << name << ": " << 100 * comparison.error << "% of pixels differ "
+                                  << comparison.problem << "; see " << output << ".png and .diff.png";
 }
 }
 
