@@ -1,6 +1,7 @@
 // libFuzzer target: image decoding as an import meets it. The fuzzed bytes are the file an
-// MTL names as map_Kd and map_Ks of a textured triangle, imported with vtkLabOBJImporter,
-// so whichever decoder the importer uses is the one fuzzed.
+// MTL names as map_Kd, map_Ks, map_d and norm of a textured triangle, imported with
+// vtkLabOBJImporter, so whichever decoder the importer uses is the one fuzzed, and what
+// the importer makes of the image (a normal map's tangents, a cut-out) with it.
 #include "LabFuzzFiles.h"
 
 #include <vtkLabOBJImporter.h>
@@ -48,7 +49,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view bytes = labfuzz::bytesOf(data, size);
   const std::string name = mapName(bytes);
   labfuzz::writeFile(name, bytes);
-  labfuzz::writeFile("fuzz.mtl", "newmtl textured\nKd 1 1 1\nmap_Kd " + name + "\nmap_Ks " + name + "\n");
+  labfuzz::writeFile("fuzz.mtl",
+    "newmtl textured\nKd 1 1 1\nmap_Kd " + name + "\nmap_Ks " + name + "\nmap_d " + name + "\nnorm " + name + "\n");
   vtkNew<vtkLabOBJImporter> importer;
   importer->SetFileName((labfuzz::folder() / "fuzz.obj").c_str());
   importer->Update();

@@ -13,6 +13,7 @@ vtkSmartPointer<vtkImageData> snapshot(vtkRenderWindow* window)
   pixels->SetInput(window);
   pixels->SetInputBufferTypeToRGB();
   pixels->ReadFrontBufferOff(); // the frame just rendered, whatever the window's blit mode
+  pixels->ShouldRerenderOff();  // that frame: a second one would hide what the first got wrong
   pixels->Update();
   vtkSmartPointer<vtkImageData> image = pixels->GetOutput();
   return image;

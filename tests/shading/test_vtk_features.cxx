@@ -334,8 +334,32 @@ TEST(VtkFeatures, EachMapHasItsOwnTransform)
       r->AddActor(actor);
     };
   };
+  // A property diffuse map with its own transform, no actor texture: as if baked in.
+  const auto diffuseScene = [&](double mapScale, double bakedScale)
+  {
+    return [=](vtkRenderer* r)
+    {
+      r->AddLight(lablight::makeDirectionalLight({ 0, 0, -1 }));
+      auto quad = labtest::featureQuad();
+      auto* tcoords = quad->GetPointData()->GetTCoords();
+      for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
+      {
+        tcoords->SetTuple2(i, tcoords->GetComponent(i, 0) * bakedScale, tcoords->GetComponent(i, 1) * bakedScale);
+      }
+      auto actor = labtest::featureActor(quad, { 0.8, 0.8, 0.8 });
+      auto diffuse = labtest::makeCheckerTexture(checker);
+      diffuse->SetTransform(scaled(mapScale));
+      diffuse->RepeatOn();
+      actor->GetProperty()->SetTexture("diffuseTexture", diffuse);
+      r->AddActor(actor);
+    };
+  };
   for (Shading shading : { Shading::Lab, Shading::Attached })
   {
+    const Image baked = render(shading, diffuseScene(1, 3));
+    EXPECT_GT(labtest::maxChannelDifference(baked, render(shading, diffuseScene(1, 1))), 20) << "a scale that shows";
+    EXPECT_LE(labtest::maxChannelDifference(render(shading, diffuseScene(3, 1)), baked), 1)
+      << labtest::shadingName(shading) << ": the diffuse map's own transform is not applied";
     const Image reference = render(shading, scene(1, 1, 1));
     ASSERT_GT(labtest::luminanceDeviation(reference), 10.0) << "the specular checker shows";
     EXPECT_LE(labtest::maxChannelDifference(render(shading, scene(3, 1, 1)), reference), 1)
