@@ -3,6 +3,7 @@ vtk_module_add_module(LabLight::Import
     LabImageFile.cxx
     vtkLabOBJImporter.cxx
     private/LabActorMaker.cxx
+    private/LabHeightMap.cxx
     private/LabMapCache.cxx
     private/LabMappedFile.cxx
     private/LabMtl.cxx

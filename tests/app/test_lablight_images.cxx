@@ -180,7 +180,7 @@ TEST_F(Images, AFailedOrKilledRunLeavesTheOldOutputAndNoTemporary)
   for (const char* when : { "0.3", "0.9", "2.5" })
   {
     const std::string command = std::string("env -u DISPLAY timeout -s KILL ") + when + " " + program + " " + scene +
-      " --backend egl --resolution 2000,2000 --output " + target + " >/dev/null 2>&1";
+      " --backend egl --resolution 4000,4000 --output " + target + " >/dev/null 2>&1";
     const int status = std::system(command.c_str());
     EXPECT_NE(status, 0) << "killed at " << when << " s";
     EXPECT_EQ(contents(target), "the old picture") << "killed at " << when << " s";

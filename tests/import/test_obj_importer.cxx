@@ -217,9 +217,9 @@ TEST_F(ObjImporter, MapsGoUnderTheLabsSamplerNames)
   EXPECT_STREQ(mesh->GetPointData()->GetTCoords()->GetName(), "TextureCoordinates");
 }
 
-// A normal map needs texture coordinates and vertex normals, and colour: a one-channel bump
-// map is a height map, not drawn. Each is one warning, and the material goes on without it.
-TEST_F(ObjImporter, NormalMapsThatCannotBeDrawnAreWarnings)
+// A normal map needs texture coordinates and vertex normals: without, one warning, and the
+// material goes on without it.
+TEST_F(ObjImporter, NormalAndHeightMaps)
 {
   this->image("norm.png", 200);
   vtkNew<vtkImageData> grey;
@@ -237,13 +237,19 @@ TEST_F(ObjImporter, NormalMapsThatCannotBeDrawnAreWarnings)
     std::vector<std::string>{ "model.obj: material 'flat': norm 'norm.png' needs texture coordinates and vertex "
                               "normals; the geometric normal is used" });
   EXPECT_EQ(labtest::propertyOf(noTexCoords, 0)->GetTexture("normalTex"), nullptr);
+  // A one-channel bump map is a height map, drawn as the normal map it stands for.
   auto height =
     this->importText(std::string("mtllib m.mtl\n") + square + "vn 0 0 1\nusemtl height\nf 1/1/1 3/3/1 4/4/1\n");
   ASSERT_EQ(height->GetImportedActors().size(), 1u) << height->GetErrorMessage();
-  EXPECT_EQ(height->GetWarnings(),
-    std::vector<std::string>{ "model.obj: material 'height': bump 'height.png' is a height map (one channel), which "
-                              "is not drawn; the geometric normal is used" });
-  EXPECT_EQ(labtest::propertyOf(height, 0)->GetTexture("normalTex"), nullptr);
+  EXPECT_TRUE(height->GetWarnings().empty()) << labtest::joined(height->GetWarnings());
+  vtkTexture* normals = labtest::propertyOf(height, 0)->GetTexture("normalTex");
+  ASSERT_NE(normals, nullptr);
+  auto* image = vtkImageData::SafeDownCast(normals->GetInput());
+  ASSERT_NE(image, nullptr);
+  ASSERT_EQ(image->GetNumberOfScalarComponents(), 3);
+  const auto* flat = static_cast<const std::uint8_t*>(image->GetScalarPointer());
+  EXPECT_EQ((std::array<int, 3>{ flat[0], flat[1], flat[2] }), (std::array<int, 3>{ 128, 128, 255 }))
+    << "a level height map: the normal straight up";
 }
 
 TEST_F(ObjImporter, OneImageSharedByMaterials)

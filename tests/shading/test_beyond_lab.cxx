@@ -9,7 +9,10 @@
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
+#include <vtkImageData.h>
+#include <vtkLabOBJImporter.h>
 #include <vtkLight.h>
+#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataTangents.h>
@@ -22,6 +25,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
 
 using labtest::Image;
 using labtest::Shading;
@@ -257,4 +265,60 @@ TEST(BeyondTheLab, NormalMapTiltsTheNormal)
     ASSERT_GT(glm::length(tilted - flat) * 255, 10.0) << "a tilt that shows";
     EXPECT_LE(labtest::offBy(image, x, y, tilted), tolerance) << labtest::shadingName(shading);
   }
+}
+
+// A greyscale bump map is a height map: an OBJ quad whose map_Bump rises steadily in u
+// shades like the normal tilted by its slope, -bm 2 times 1/7 a texel here.
+TEST(BeyondTheLab, HeightMapTiltsTheNormal)
+{
+  const std::filesystem::path folder =
+    std::filesystem::temp_directory_path() / ("lablight-height-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  vtkNew<vtkImageData> ramp;
+  ramp->SetDimensions(8, 8, 1);
+  ramp->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 0; x < 8; ++x)
+    {
+      *static_cast<std::uint8_t*>(ramp->GetScalarPointer(x, y, 0)) = std::uint8_t(std::lround(x / 7.0 * 255));
+    }
+  }
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(ramp);
+  writer->SetFileName((folder / "ramp.png").string().c_str());
+  writer->Write();
+  std::ofstream(folder / "quad.mtl") << "newmtl m\nKd 0.7 0.6 0.5\nKs 1 1 1\nNs 32\nbump -bm 2 ramp.png\n";
+  std::ofstream(folder / "quad.obj") << "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                                        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\n"
+                                        "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+  vtkNew<vtkLabOBJImporter> importer;
+  importer->SetFileName((folder / "quad.obj").string().c_str());
+  importer->Update();
+  ASSERT_EQ(importer->GetImportedActors().size(), 1u) << importer->GetErrorMessage();
+  EXPECT_TRUE(importer->GetWarnings().empty());
+  // The normal map's texel as the importer encodes it: -bm 2 times the central difference,
+  // half of the 73 levels (of 255) between a texel's two neighbours.
+  const double slope = 2 * (std::lround(2 / 7.0 * 255) / 255.0) / 2;
+  glm::dvec3 n = glm::normalize(glm::dvec3(-slope, 0, 1));
+  n = glm::normalize(glm::round((n + 1.0) / 2.0 * 255.0) / 255.0 * 2.0 - 1.0);
+  const lablight::LightParameters light = lablight::directionalLight({ -0.6, -0.2, -1 }, { 0.8, 0.8, 0.8 });
+  labref::Material material;
+  material.base = { 0.7, 0.6, 0.5 };
+  labtest::FeatureScene scene = labtest::featureScene(Shading::Lab,
+    [&](vtkRenderer* r)
+    {
+      r->AddLight(lablight::makeLight(light));
+      r->AddActor(importer->GetImportedActors()[0]);
+    });
+  ASSERT_TRUE(scene.window);
+  const Image image = labtest::grab(scene.window);
+  const int x = 70, y = 55; // u about 0.45: inside, where the slope is the same
+  const glm::dvec3 p = labtest::eyePoint(x, y);
+  const glm::dvec3 tilted = labref::shade(p, n, material, oneLightOf(light), labref::Model::BlinnPhong);
+  ASSERT_GT(
+    glm::length(tilted - labref::shade(p, { 0, 0, 1 }, material, oneLightOf(light), labref::Model::BlinnPhong)) * 255,
+    6.0);
+  EXPECT_LE(labtest::offBy(image, x, y, tilted), tolerance);
+  std::filesystem::remove_all(folder);
 }

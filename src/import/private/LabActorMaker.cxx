@@ -1,5 +1,7 @@
 #include "LabActorMaker.h"
 
+#include "LabHeightMap.h"
+
 #include <vtkActor.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -96,19 +98,35 @@ vtkSmartPointer<vtkActor> ActorMaker::make(vtkPolyData* mesh, const Material& ma
     {
       continue;
     }
-    vtkTexture* texture = this->map(values.name, slot.key, name, material.folder, values.*slot.options);
+    vtkSmartPointer<vtkTexture> texture = this->map(values.name, slot.key, name, material.folder, values.*slot.options);
     const bool normalMap = std::strcmp(slot.sampler, "normalTex") == 0;
     if (texture && normalMap && !this->readyForNormalMap(mesh, texture, values.name, slot.key, name))
     {
       continue;
     }
+    if (texture && normalMap)
+    {
+      const double bm = (values.*slot.options).bump_multiplier;
+      auto* image = vtkImageData::SafeDownCast(texture->GetInput());
+      if (image->GetNumberOfScalarComponents() < 3) // a height map: the normal map it stands for
+      {
+        auto converted = vtkSmartPointer<vtkTexture>::New();
+        converted->SetInputData(normalMapOfHeights(image, bm));
+        converted->SetInterpolate(texture->GetInterpolate());
+        converted->SetMipmap(texture->GetMipmap());
+        converted->SetRepeat(texture->GetRepeat());
+        converted->SetEdgeClamp(texture->GetEdgeClamp());
+        converted->SetTransform(texture->GetTransform());
+        texture = converted;
+      }
+      else
+      {
+        property->SetNormalScale(bm); // -bm on a normal map's x and y
+      }
+    }
     if (texture)
     {
       property->SetTexture(slot.sampler, texture);
-      if (normalMap)
-      {
-        property->SetNormalScale((values.*slot.options).bump_multiplier); // -bm
-      }
       if (slot.file == &tinyobj::material_t::diffuse_texname)
       {
         actor->SetTexture(texture); // what plain VTK shading multiplies in
@@ -122,10 +140,8 @@ bool ActorMaker::readyForNormalMap(
   vtkPolyData* mesh, vtkTexture* map, const std::string& material, const char* key, const std::string& name)
 {
   const std::string where = "material '" + material + "': " + key + " '" + name + "' ";
-  auto* image = vtkImageData::SafeDownCast(map->GetInput());
-  if (!image || image->GetNumberOfScalarComponents() < 3)
+  if (!vtkImageData::SafeDownCast(map->GetInput()))
   {
-    this->Report.warning(0, where + "is a height map (one channel), which is not drawn; the geometric normal is used");
     return false;
   }
   vtkDataArray* tcoords = mesh->GetPointData()->GetTCoords();

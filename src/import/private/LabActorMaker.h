@@ -28,8 +28,8 @@ public:
   vtkSmartPointer<vtkActor> make(vtkPolyData* mesh, const Material& material);
 
 private:
-  /// Whether `map` can be drawn as the mesh's normal map (a colour image, texture
-  /// coordinates and normals), with one warning when not; gives the mesh its tangents.
+  /// Whether `map` can be drawn as the mesh's normal or height map (texture coordinates and
+  /// normals), with one warning when not; gives the mesh its tangents.
   bool readyForNormalMap(
     vtkPolyData* mesh, vtkTexture* map, const std::string& material, const char* key, const std::string& name);
   vtkTexture* map(const std::string& material, const char* key, const std::string& name,
