@@ -86,11 +86,13 @@ TEST_F(BatchRun, EachOutcomeHasItsStatusScoreAndLine)
 
 TEST_F(BatchRun, ACaseThatHangsIsKilledWithEverythingItStarted)
 {
-  const double took = seconds({ "m.json", { item("hang", 0.3), item("pass") } });
-  EXPECT_LT(took, 10);
+  // 2 s: time for the stand-in to start its sleeper and write its pid on a loaded machine
+  // (under the sanitizers 0.3 s was sometimes not), far below the sleeper's 60.
+  const double took = seconds({ "m.json", { item("hang", 2), item("pass") } });
+  EXPECT_LT(took, 12);
   ASSERT_EQ(this->Results.size(), 2u);
   EXPECT_EQ(this->Results[0].status, "timeout");
-  EXPECT_EQ(this->Results[0].error, "killed after its timeout of 0.3 s");
+  EXPECT_EQ(this->Results[0].error, "killed after its timeout of 2 s");
   EXPECT_EQ(this->Results[1].status, "pass") << "the next case runs as usual";
   std::ifstream pidFile(this->Folder / "sleep.pid");
   pid_t sleeper = 0;
