@@ -294,6 +294,18 @@ TEST(VtkFeatures, ScalarColoursAreTheBaseColour)
   }
 }
 
+// The feature quad with its texture coordinates times `scale`: a map transform baked in.
+vtkSmartPointer<vtkPolyData> quadWithScaledTCoords(double scale)
+{
+  auto quad = labtest::featureQuad();
+  vtkDataArray* tcoords = quad->GetPointData()->GetTCoords();
+  for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
+  {
+    tcoords->SetTuple2(i, tcoords->GetComponent(i, 0) * scale, tcoords->GetComponent(i, 1) * scale);
+  }
+  return quad;
+}
+
 // VTK 9.1 applies only the actor texture's transform, to every texture coordinate: the
 // specular map's own was ignored and the diffuse map's applied to it too.
 TEST(VtkFeatures, EachMapHasItsOwnTransform)
@@ -315,12 +327,7 @@ TEST(VtkFeatures, EachMapHasItsOwnTransform)
     return [=](vtkRenderer* r)
     {
       r->AddLight(lablight::makeDirectionalLight({ 0, 0, -1 }));
-      auto quad = labtest::featureQuad();
-      auto* tcoords = quad->GetPointData()->GetTCoords();
-      for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
-      {
-        tcoords->SetTuple2(i, tcoords->GetComponent(i, 0) * bakedScale, tcoords->GetComponent(i, 1) * bakedScale);
-      }
+      auto quad = quadWithScaledTCoords(bakedScale);
       auto actor = labtest::featureActor(quad, { 0.3, 0.3, 0.3 });
       actor->GetProperty()->SetSpecularPower(1);
       auto diffuse = labtest::makeCheckerTexture(white);
@@ -340,12 +347,7 @@ TEST(VtkFeatures, EachMapHasItsOwnTransform)
     return [=](vtkRenderer* r)
     {
       r->AddLight(lablight::makeDirectionalLight({ 0, 0, -1 }));
-      auto quad = labtest::featureQuad();
-      auto* tcoords = quad->GetPointData()->GetTCoords();
-      for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
-      {
-        tcoords->SetTuple2(i, tcoords->GetComponent(i, 0) * bakedScale, tcoords->GetComponent(i, 1) * bakedScale);
-      }
+      auto quad = quadWithScaledTCoords(bakedScale);
       auto actor = labtest::featureActor(quad, { 0.8, 0.8, 0.8 });
       auto diffuse = labtest::makeCheckerTexture(checker);
       diffuse->SetTransform(scaled(mapScale));

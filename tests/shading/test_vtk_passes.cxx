@@ -115,6 +115,20 @@ int occludedPixels(Shading shading)
   return int(labtest::fractionDifferent(plain, occluded, 4) * plain.width * plain.height);
 }
 
+// An actor drawing `blocks` with VTK's composite mapper (block colours possible), Ks 1, Ns 32.
+vtkSmartPointer<vtkActor> compositeActor(vtkMultiBlockDataSet* blocks)
+{
+  vtkNew<vtkCompositePolyDataMapper2> mapper;
+  mapper->SetInputDataObject(blocks);
+  vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+  mapper->SetCompositeDataDisplayAttributes(attributes);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetSpecular(1);
+  actor->GetProperty()->SetSpecularPower(32);
+  return actor;
+}
+
 void shadowPasses(vtkRenderer* r)
 {
   vtkNew<vtkShadowMapPass> shadows;
@@ -412,17 +426,11 @@ TEST(VtkPasses, CompositeDataBlocksAreLabShaded)
           }
           blocks->SetBlock(b, moved);
         }
-        vtkNew<vtkCompositePolyDataMapper2> mapper;
-        mapper->SetInputDataObject(blocks);
-        vtkNew<vtkCompositeDataDisplayAttributes> attributes;
-        mapper->SetCompositeDataDisplayAttributes(attributes);
+        auto actor = compositeActor(blocks);
+        auto* mapper = vtkCompositePolyDataMapper2::SafeDownCast(actor->GetMapper());
         const double l[3] = { left.x, left.y, left.z }, rc[3] = { rightColour.x, rightColour.y, rightColour.z };
         mapper->SetBlockColor(1, l); // flat indices: 0 is the multiblock itself
         mapper->SetBlockColor(2, rc);
-        vtkNew<vtkActor> actor;
-        actor->SetMapper(mapper);
-        actor->GetProperty()->SetSpecular(1);
-        actor->GetProperty()->SetSpecularPower(32);
         r->AddActor(actor);
       });
     ASSERT_FALSE(image.rgb.empty());
@@ -450,12 +458,7 @@ TEST(VtkPasses, CompositeDataGetsItsMaps)
         vtkNew<vtkMultiBlockDataSet> blocks;
         blocks->SetNumberOfBlocks(1);
         blocks->SetBlock(0, labtest::featureQuad());
-        vtkNew<vtkCompositePolyDataMapper2> mapper;
-        mapper->SetInputDataObject(blocks);
-        vtkNew<vtkActor> actor;
-        actor->SetMapper(mapper);
-        actor->GetProperty()->SetSpecular(1);
-        actor->GetProperty()->SetSpecularPower(32);
+        auto actor = compositeActor(blocks);
         actor->GetProperty()->SetTexture("diffuseTexture", labtest::makeCheckerTexture(uniform));
         r->AddActor(actor);
       });
