@@ -9,8 +9,8 @@ endif()
 
 set(LABLIGHT_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonTransforms
-  FiltersCore FiltersSources FiltersGeneral
-  IOImage IOImport IOGeometry
+  FiltersCore FiltersSources FiltersGeneral FiltersGeometry # the outer surface of non-polygonal data
+  IOImage IOImport IOGeometry IOXML IOLegacy IOPLY # the data files lablight reads (LabDataFiles.cxx)
   ImagingCore ImagingColor ImagingGeneral ImagingMath # the ssim metric: luminance, Gaussian window, products
   InteractionStyle
   RenderingCore RenderingOpenGL2 RenderingUI RenderingFreeType RenderingAnnotation)

@@ -21,6 +21,10 @@ add_library(LabLightApp STATIC
   output/LabRender.cxx
   output/LabSsimMetric.cxx
   output/LabVtkMetric.cxx
+  scene/LabColormaps.cxx
+  scene/LabDataActors.cxx
+  scene/LabDataFiles.cxx
+  scene/LabDataLook.cxx
   scene/LabJsonFile.cxx
   scene/LabModels.cxx
   scene/LabScene.cxx

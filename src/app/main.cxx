@@ -54,6 +54,10 @@ Scene sceneOf(const Options& options)
     given.lights = options.lights;
   }
   overlaySettings(scene, given);
+  for (ObjectSpec& object : scene.objects)
+  {
+    overlayLook(object.look, options.look);
+  }
   if (options.shadows)
   {
     scene.lights = scene.lights.value_or(defaultLightRig());

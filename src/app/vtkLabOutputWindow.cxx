@@ -10,10 +10,8 @@
 
 vtkStandardNewMacro(vtkLabOutputWindow);
 
-namespace
-{
 // VTK writes "ERROR: In file.cxx, line 12\nvtkClass (0x55...): what\n\n": keep "vtkClass: what".
-std::string oneLine(const std::string& text)
+std::string vtkLabOutputWindow::OneLine(const std::string& text)
 {
   std::istringstream lines(text);
   std::string first;
@@ -32,7 +30,6 @@ std::string oneLine(const std::string& text)
   }
   return first;
 }
-}
 
 void vtkLabOutputWindow::Install(bool verbose)
 {
@@ -46,6 +43,7 @@ void vtkLabOutputWindow::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Verbose: " << (this->Verbose ? "On" : "Off") << "\n";
+  os << indent << "Capture: " << (this->Capture ? "On" : "Off") << "\n";
 }
 
 void vtkLabOutputWindow::DisplayText(const char* text)
@@ -54,13 +52,18 @@ void vtkLabOutputWindow::DisplayText(const char* text)
   switch (this->GetCurrentMessageType())
   {
     case MESSAGE_TYPE_ERROR:
-      std::cerr << "lablight: VTK error: " << (this->Verbose ? message : oneLine(message) + "\n");
+      if (this->Capture)
+      {
+        this->Capture->push_back(OneLine(message));
+        break;
+      }
+      std::cerr << "lablight: VTK error: " << (this->Verbose ? message : OneLine(message) + "\n");
       break;
     case MESSAGE_TYPE_WARNING:
     case MESSAGE_TYPE_GENERIC_WARNING:
       if (this->Verbose)
       {
-        std::cerr << "lablight: VTK warning: " << oneLine(message) << "\n";
+        std::cerr << "lablight: VTK warning: " << OneLine(message) << "\n";
       }
       break;
     default:

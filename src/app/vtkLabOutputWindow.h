@@ -5,6 +5,9 @@
 
 #include <vtkOutputWindow.h>
 
+#include <string>
+#include <vector>
+
 class vtkLabOutputWindow : public vtkOutputWindow
 {
 public:
@@ -20,7 +23,13 @@ public:
   vtkSetMacro(Verbose, bool);
   vtkGetMacro(Verbose, bool);
 
+  /// Where errors go instead of stderr, one line each, while a file is read; null: stderr.
+  void SetCapture(std::vector<std::string>* capture) { this->Capture = capture; }
+
   void DisplayText(const char* text) override;
+
+  /// VTK's message as one line: "vtkClass: what" (or its first line of text).
+  static std::string OneLine(const std::string& text);
 
 protected:
   vtkLabOutputWindow() = default;
@@ -31,6 +40,7 @@ private:
   void operator=(const vtkLabOutputWindow&) = delete;
 
   bool Verbose = false;
+  std::vector<std::string>* Capture = nullptr;
 };
 
 #endif

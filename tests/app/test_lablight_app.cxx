@@ -143,7 +143,10 @@ TEST(App, BadFilesAreOneLineAndExitOne)
   std::ofstream(broken) << "{\n  \"version\": 1,\n  \"objects\": [\n}";
   expectFailure({ broken }, 1,
     broken + ": line 4, column 1: syntax error while parsing value - unexpected '}'; expected '[', '{', or a literal");
-  expectFailure({ folder + "/model.stl" }, 1, folder + "/model.stl: not an .obj model or a .json scene");
+  expectFailure({ folder + "/model.xyz" }, 1,
+    folder +
+      "/model.xyz: not an .obj model, a .json scene or a data file (.vtp .vtu .vts .vtr .vti .vtk .vtm .stl .ply "
+      ".gltf .glb .3ds .wrl)");
   expectFailure({ folder + "/none.json" }, 1, folder + "/none.json: no such file");
   expectFailure({ folder + "/none.obj" }, 1, folder + "/none.obj: no such file");
   const std::string overflow = folder + "/overflow.json";

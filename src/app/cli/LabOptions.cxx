@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -102,6 +103,18 @@ struct Texts
   std::string referenceMetric = "vtk";
   std::string referenceThreshold;
   std::string referenceTolerance;
+  std::string scalars;
+  std::string colormap;
+  std::string range;
+  bool scalarBar = false;
+  std::string nanColour;
+  std::string representation;
+  std::string pointSize;
+  std::string lineWidth;
+  std::string opacity;
+  std::string material;
+  std::string iso;
+  std::string isoArray;
 };
 
 std::int64_t parseMaxTexturePixels(const std::string& text)
@@ -144,8 +157,134 @@ void checkBatch(const Options& options)
   }
 }
 
+// One number of an option, inside `bounds`.
+double parseNumber(const std::string& option, const std::string& text, ValueRange bounds)
+{
+  auto number = parseNumbers(text, 1);
+  if (!number)
+  {
+    usageError(option + ": expected a number, got '" + text + "'");
+  }
+  if (!inside((*number)[0], bounds))
+  {
+    usageError(option + ": " + outOfRange((*number)[0], bounds));
+  }
+  return (*number)[0];
+}
+
+// Kd=R,G,B:Ks=R,G,B:Ns=N, each part optional, in any order.
+MaterialSpec parseMaterial(const std::string& text)
+{
+  MaterialSpec material;
+  std::istringstream in(text);
+  for (std::string part; std::getline(in, part, ':');)
+  {
+    const size_t equals = part.find('=');
+    const std::string key = part.substr(0, equals);
+    const std::string value = equals == std::string::npos ? "" : part.substr(equals + 1);
+    if (key == "Kd" || key == "Ks")
+    {
+      const Vec3 colour = parseVec3("--material " + key, value, range::unitColour);
+      (key == "Kd" ? material.kd : material.ks) = colour;
+    }
+    else if (key == "Ns")
+    {
+      material.ns = parseNumber("--material Ns", value, range::shininess);
+    }
+    else
+    {
+      usageError("--material: expected Kd=R,G,B, Ks=R,G,B or Ns=N parts joined by ':', got '" + part + "'");
+    }
+  }
+  return material;
+}
+
+// Every comma-separated number of `text`, at least one.
+std::vector<double> parseList(const std::string& option, const std::string& text)
+{
+  const size_t count = static_cast<size_t>(std::count(text.begin(), text.end(), ',')) + 1;
+  auto numbers = parseNumbers(text, count);
+  if (!numbers)
+  {
+    usageError(option + ": expected numbers V1,V2,..., got '" + text + "'");
+  }
+  return *numbers;
+}
+
+void convertLook(const Texts& texts, DataLook& look)
+{
+  if (!texts.scalars.empty())
+  {
+    look.scalars = parseScalars(texts.scalars);
+    if (!look.scalars)
+    {
+      usageError(
+        "--scalars: expected NAME, point:NAME or cell:NAME, then :K or :magnitude, got '" + texts.scalars + "'");
+    }
+  }
+  if (!texts.colormap.empty())
+  {
+    look.colormap = parseColormap(texts.colormap);
+    if (!look.colormap)
+    {
+      usageError("--colormap: unknown colormap '" + texts.colormap + "' (expected " + colormapNames() + ")");
+    }
+  }
+  if (!texts.range.empty())
+  {
+    auto bounds = parseNumbers(texts.range, 2);
+    if (!bounds || (*bounds)[0] > (*bounds)[1])
+    {
+      usageError("--range: expected MIN,MAX with MIN at most MAX, got '" + texts.range + "'");
+    }
+    look.range = { (*bounds)[0], (*bounds)[1] };
+  }
+  if (texts.scalarBar)
+  {
+    look.scalarBar = true;
+  }
+  if (!texts.nanColour.empty())
+  {
+    look.nanColour = parseVec3("--nan-color", texts.nanColour, range::unitColour);
+  }
+  if (!texts.representation.empty())
+  {
+    look.representation = parseRepresentation(texts.representation);
+    if (!look.representation)
+    {
+      usageError("--representation: unknown representation '" + texts.representation +
+        "' (expected surface, wireframe, points or surface-with-edges)");
+    }
+  }
+  if (!texts.pointSize.empty())
+  {
+    look.pointSize = parseNumber("--point-size", texts.pointSize, range::pixels);
+  }
+  if (!texts.lineWidth.empty())
+  {
+    look.lineWidth = parseNumber("--line-width", texts.lineWidth, range::pixels);
+  }
+  if (!texts.opacity.empty())
+  {
+    look.opacity = parseNumber("--opacity", texts.opacity, range::unitColour);
+  }
+  if (!texts.material.empty())
+  {
+    look.material = parseMaterial(texts.material);
+  }
+  if (!texts.iso.empty())
+  {
+    look.iso = parseList("--iso", texts.iso);
+  }
+  if (!texts.isoArray.empty())
+  {
+    look.isoArray = texts.isoArray;
+  }
+}
+
 void convert(const Texts& texts, Options& options)
 {
+  convertLook(texts, options.look);
   parseResolution(texts.resolution, options.width, options.height);
   auto backend = parseBackend(texts.backend);
   if (!backend)
@@ -278,7 +417,10 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
     "lablight");
   Texts texts;
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast); // a repeated option: the last wins
-  app.add_option("files", options.files, ".obj models and .json scenes (none: the lab8 demo scene)")
+  app
+    .add_option("files", options.files,
+      ".obj models, .json scenes, data files (.vtp .vtu .vts .vtr .vti .vtk .vtm .stl .ply) and other tools' scenes "
+      "(.gltf .glb .3ds .wrl); none: the lab8 demo scene")
     ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--output", options.output, "render offscreen to this PNG and exit");
   app.add_option("--resolution", texts.resolution, "image or window size W,H")->capture_default_str();
@@ -296,6 +438,19 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
       "or spot:X,Y,Z:dir=DX,DY,DZ[:cone=INNER,OUTER][:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S]")
     ->allow_extra_args(false) // one value per --light, so that files may follow
     ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--scalars", texts.scalars,
+    "colour data files by this array: NAME (point data first), point:NAME or cell:NAME, then :K or :magnitude");
+  app.add_option("--colormap", texts.colormap, std::string("the colours of --scalars: ") + colormapNames());
+  app.add_option("--range", texts.range, "the --scalars values MIN,MAX the colormap spans (default: the data's)");
+  app.add_flag("--scalar-bar", texts.scalarBar, "show a bar with the array's name and range");
+  app.add_option("--nan-color", texts.nanColour, "the colour of NaN values R,G,B in 0..1 (default 0.5,0.5,0.5)");
+  app.add_option("--representation", texts.representation, "surface, wireframe, points or surface-with-edges");
+  app.add_option("--point-size", texts.pointSize, "points' size in pixels");
+  app.add_option("--line-width", texts.lineWidth, "lines' width in pixels");
+  app.add_option("--opacity", texts.opacity, "data files' opacity, 0 to 1");
+  app.add_option("--material", texts.material, "data files' material: Kd=R,G,B:Ks=R,G,B:Ns=N, each part optional");
+  app.add_option("--iso", texts.iso, "draw isosurfaces of a point array at V1,V2,... instead of the outer surface");
+  app.add_option("--iso-array", texts.isoArray, "the point array --iso contours (default: the active scalars)");
   app.add_option("--camera-position", texts.cameraPosition, "camera position X,Y,Z");
   app.add_option("--camera-focal-point", texts.cameraFocalPoint, "camera focal point X,Y,Z");
   app.add_option("--camera-view-up", texts.cameraViewUp, "camera view up X,Y,Z");

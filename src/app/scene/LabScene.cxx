@@ -1,6 +1,7 @@
 #include "LabScene.h"
 
 #include "LabCheckedJson.h"
+#include "LabDataFiles.h"
 #include "LabError.h"
 #include "LabExitCode.h"
 #include "LabJsonFile.h"
@@ -109,6 +110,103 @@ Vec3 readScale(const Checked& node)
   return { 1, 1, 1 };
 }
 
+MaterialSpec readMaterial(const Checked& node)
+{
+  node.onlyKeys({ "Kd", "Ks", "Ns" });
+  MaterialSpec material;
+  if (node.has("Kd"))
+  {
+    material.kd = node.at("Kd").vec3(range::unitColour);
+  }
+  if (node.has("Ks"))
+  {
+    material.ks = node.at("Ks").vec3(range::unitColour);
+  }
+  if (node.has("Ns"))
+  {
+    material.ns = node.at("Ns").number(range::shininess);
+  }
+  return material;
+}
+
+// The look keys of a data object, named as the options that give them (README).
+DataLook readLook(const Checked& node)
+{
+  DataLook look;
+  if (node.has("scalars"))
+  {
+    look.scalars = parseScalars(node.at("scalars").string());
+    if (!look.scalars)
+    {
+      node.at("scalars").fail("expected an array name");
+    }
+  }
+  if (node.has("colormap"))
+  {
+    look.colormap =
+      parseColormap(node.at("colormap").oneOf({ "viridis", "inferno", "cool-warm", "grayscale", "rainbow" }));
+  }
+  if (node.has("range"))
+  {
+    const std::vector<Checked> bounds = node.at("range").array();
+    if (bounds.size() != 2)
+    {
+      node.at("range").fail("expected [MIN, MAX]");
+    }
+    look.range = { bounds[0].number(range::coordinate), bounds[1].number(range::coordinate) };
+    if ((*look.range)[0] > (*look.range)[1])
+    {
+      node.at("range").fail("MIN is above MAX");
+    }
+  }
+  if (node.has("scalar_bar"))
+  {
+    look.scalarBar = node.at("scalar_bar").boolean();
+  }
+  if (node.has("nan_color"))
+  {
+    look.nanColour = node.at("nan_color").vec3(range::unitColour);
+  }
+  if (node.has("representation"))
+  {
+    look.representation =
+      parseRepresentation(node.at("representation").oneOf({ "surface", "wireframe", "points", "surface-with-edges" }));
+  }
+  if (node.has("point_size"))
+  {
+    look.pointSize = node.at("point_size").number(range::pixels);
+  }
+  if (node.has("line_width"))
+  {
+    look.lineWidth = node.at("line_width").number(range::pixels);
+  }
+  if (node.has("opacity"))
+  {
+    look.opacity = node.at("opacity").number(range::unitColour);
+  }
+  if (node.has("material"))
+  {
+    look.material = readMaterial(node.at("material"));
+  }
+  if (node.has("iso"))
+  {
+    look.iso.emplace();
+    for (const Checked& value : node.at("iso").array())
+    {
+      look.iso->push_back(value.number(range::coordinate));
+    }
+    if (look.iso->empty())
+    {
+      node.at("iso").fail("expected at least one value");
+    }
+  }
+  if (node.has("iso_array"))
+  {
+    look.isoArray = node.at("iso_array").string();
+  }
+  return look;
+}
+
 void readObject(const Checked& node, const fs::path& folder, Scene& scene)
 {
   if (node.has("scatter"))
@@ -147,9 +245,23 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
     scene.scatters.push_back(spec);
     return;
   }
-  node.onlyKeys({ "model", "position", "rotation", "scale" });
   ObjectSpec object;
-  object.model = node.at("model").modelPath(folder);
+  if (node.has("data"))
+  {
+    node.onlyKeys({ "data", "position", "rotation", "scale", "scalars", "colormap", "range", "scalar_bar", "nan_color",
+      "representation", "point_size", "line_width", "opacity", "material", "iso", "iso_array" });
+    object.model = node.at("data").modelPath(folder);
+    if (!isDataFile(object.model) && !isImportedScene(object.model))
+    {
+      node.at("data").fail("not a data file (.vtp .vtu .vts .vtr .vti .vtk .vtm .stl .ply .gltf .glb .3ds .wrl)");
+    }
+    object.look = readLook(node);
+  }
+  else
+  {
+    node.onlyKeys({ "model", "position", "rotation", "scale" });
+    object.model = node.at("model").modelPath(folder);
+  }
   if (node.has("position"))
   {
     object.position = node.at("position").vec3(range::coordinate);
@@ -292,7 +404,7 @@ Scene sceneFromFiles(const std::vector<std::string>& files)
   for (const std::string& file : files)
   {
     const std::string extension = lowerExtension(file);
-    if (extension == ".obj")
+    if (extension == ".obj" || isDataFile(file) || isImportedScene(file))
     {
       if (std::string why = fileProblem(file); !why.empty())
       {
@@ -305,7 +417,10 @@ Scene sceneFromFiles(const std::vector<std::string>& files)
     }
     if (extension != ".json")
     {
-      throw Error(exitcode::badInput, file + ": not an .obj model or a .json scene");
+      throw Error(exitcode::badInput,
+        file +
+          ": not an .obj model, a .json scene or a data file (.vtp .vtu .vts .vtr .vti .vtk .vtm .stl .ply .gltf "
+          ".glb .3ds .wrl)");
     }
     const Scene more = loadScene(file);
     scene.objects.insert(scene.objects.end(), more.objects.begin(), more.objects.end());

@@ -5,6 +5,7 @@
 
 #include "LabAntiAliasing.h"
 #include "LabColorSpace.h"
+#include "LabDataLook.h"
 #include "LabLightParameters.h"
 #include "LabShadingModel.h"
 
@@ -20,6 +21,7 @@ struct ObjectSpec
   Vec3 position{ 0, 0, 0 };
   Vec3 rotation{ 0, 0, 0 }; // degrees about X, then Y, then Z
   Vec3 scale{ 1, 1, 1 };
+  DataLook look; // a data file's (LabDataFiles.h) colouring, representation and material
 };
 
 struct ScatterSpec
@@ -61,7 +63,8 @@ std::string fileProblem(const std::string& path);
 /// the key path ("lab8.json: lights[1].rnage: unknown key").
 Scene loadScene(const std::string& path);
 
-/// The scene of lablight's FILE arguments: .json scenes and .obj models, in order. Objects
+/// The scene of lablight's FILE arguments: .json scenes, .obj models, data files and other
+/// tools' scenes (LabDataFiles.h), in order. Objects
 /// add up; a later file's camera parts, background, shading and lights replace earlier ones.
 Scene sceneFromFiles(const std::vector<std::string>& files);
 

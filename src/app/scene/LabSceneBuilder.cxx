@@ -1,5 +1,7 @@
 #include "LabSceneBuilder.h"
 
+#include "LabDataActors.h"
+#include "LabDataFiles.h"
 #include "LabLights.h"
 #include "LabShading.h"
 #include "vtkLabPolyDataMapper.h"
@@ -12,6 +14,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTransform.h>
 
@@ -49,6 +52,37 @@ public:
     , Report(progress)
     , Total(total)
   {
+  }
+
+  // A data file or another tool's scene: read for each object, as each has its own look.
+  void placeData(const ObjectSpec& object, vtkMatrix4x4* matrix, std::vector<vtkSmartPointer<vtkScalarBarActor>>& bars)
+  {
+    if (this->Report)
+    {
+      this->Report(this->Placed++, this->Total);
+    }
+    std::vector<vtkSmartPointer<vtkActor>> actors;
+    if (isImportedScene(object.model))
+    {
+      actors = importScene(object.model, this->Renderer);
+    }
+    else
+    {
+      DataActors data = dataActors(object.model, readDataFile(object.model), object.look);
+      actors = data.actors;
+      if (data.scalarBar)
+      {
+        bars.push_back(data.scalarBar);
+      }
+      for (vtkActor* actor : actors)
+      {
+        this->Renderer->AddActor(actor);
+      }
+    }
+    for (vtkActor* actor : actors)
+    {
+      actor->SetUserMatrix(matrix);
+    }
   }
 
   void place(const std::string& path, vtkMatrix4x4* matrix)
@@ -248,9 +282,18 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
     total += static_cast<size_t>(spec.count);
   }
   Models models(renderer, log, progress, total);
+  BuiltScene built;
   for (const ObjectSpec& object : scene.objects)
   {
-    models.place(object.model, placement(object.position, object.rotation, object.scale));
+    vtkSmartPointer<vtkMatrix4x4> matrix = placement(object.position, object.rotation, object.scale);
+    if (isDataFile(object.model) || isImportedScene(object.model))
+    {
+      models.placeData(object, matrix, built.scalarBars);
+    }
+    else
+    {
+      models.place(object.model, matrix);
+    }
   }
   for (const ScatterSpec& spec : scene.scatters)
   {
@@ -264,7 +307,6 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
   {
     progress(total, total);
   }
-  BuiltScene built;
   built.size = sceneDiagonal(renderer);
   built.specs = scene.lights ? *scene.lights : defaultLightRig();
   for (const LightParameters& spec : built.specs)
@@ -293,6 +335,10 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
     {
       renderer->AddActor(markerActor); // after the lab shading: markers stay unlit
     }
+  }
+  for (vtkScalarBarActor* bar : built.scalarBars)
+  {
+    renderer->AddActor2D(bar);
   }
   placeCamera(scene.camera, renderer);
   return built;

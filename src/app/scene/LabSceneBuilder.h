@@ -15,6 +15,7 @@
 class vtkActor;
 class vtkLight;
 class vtkRenderer;
+class vtkScalarBarActor;
 
 namespace lablight
 {
@@ -28,6 +29,7 @@ struct BuiltScene
   bool maps = true;                               // whether diffuse and specular maps apply
   bool shadows = false;                           // whether shadow maps are drawn
   ColorSpace colorSpace = ColorSpace::Linear;
+  std::vector<vtkSmartPointer<vtkScalarBarActor>> scalarBars; // those the data objects ask for
 };
 
 /// How far the scene has loaded: models placed out of all to place.

@@ -1,0 +1,275 @@
+#include "LabDataFiles.h"
+
+#include "LabError.h"
+#include "LabExitCode.h"
+#include "LabScene.h"
+#include "vtkLabOutputWindow.h"
+
+#include <vtk3DSImporter.h>
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkAlgorithm.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDataSet.h>
+#include <vtkDataSetReader.h>
+#include <vtkExecutive.h>
+#include <vtkGLTFImporter.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPLYReader.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSTLReader.h>
+#include <vtkVRMLImporter.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLMultiBlockDataReader.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLRectilinearGridReader.h>
+#include <vtkXMLStructuredGridReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <set>
+
+namespace lablight
+{
+namespace
+{
+std::string lowerExtension(const std::string& path)
+{
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+// VTK's errors while a file is read, kept as lines instead of printed.
+class CapturedErrors
+{
+public:
+  CapturedErrors()
+    : Previous(vtkOutputWindow::GetInstance())
+  {
+    auto* lab = vtkLabOutputWindow::SafeDownCast(this->Previous);
+    this->Window->SetVerbose(lab && lab->GetVerbose());
+    this->Window->SetCapture(&this->Lines);
+    vtkOutputWindow::SetInstance(this->Window);
+  }
+  ~CapturedErrors() { vtkOutputWindow::SetInstance(this->Previous); }
+  CapturedErrors(const CapturedErrors&) = delete;
+  CapturedErrors& operator=(const CapturedErrors&) = delete;
+
+  // The first error, without the VTK class that printed it; empty when none.
+  std::string first() const
+  {
+    if (this->Lines.empty())
+    {
+      return {};
+    }
+    const std::string& line = this->Lines.front();
+    const size_t colon = line.find(": ");
+    return line.rfind("vtk", 0) == 0 && colon != std::string::npos ? line.substr(colon + 2) : line;
+  }
+
+private:
+  vtkSmartPointer<vtkOutputWindow> Previous;
+  vtkNew<vtkLabOutputWindow> Window;
+  std::vector<std::string> Lines;
+};
+
+vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& path)
+{
+  const std::string extension = lowerExtension(path);
+  auto named = [&path](auto reader)
+  {
+    reader->SetFileName(path.c_str());
+    return vtkSmartPointer<vtkAlgorithm>(reader);
+  };
+  if (extension == ".vtp")
+  {
+    return named(vtkSmartPointer<vtkXMLPolyDataReader>::New());
+  }
+  if (extension == ".vtu")
+  {
+    return named(vtkSmartPointer<vtkXMLUnstructuredGridReader>::New());
+  }
+  if (extension == ".vts")
+  {
+    return named(vtkSmartPointer<vtkXMLStructuredGridReader>::New());
+  }
+  if (extension == ".vtr")
+  {
+    return named(vtkSmartPointer<vtkXMLRectilinearGridReader>::New());
+  }
+  if (extension == ".vti")
+  {
+    return named(vtkSmartPointer<vtkXMLImageDataReader>::New());
+  }
+  if (extension == ".vtm")
+  {
+    return named(vtkSmartPointer<vtkXMLMultiBlockDataReader>::New());
+  }
+  if (extension == ".vtk")
+  {
+    auto reader = vtkSmartPointer<vtkDataSetReader>::New();
+    reader->ReadAllScalarsOn(); // every array, not only the first of each kind
+    reader->ReadAllVectorsOn();
+    reader->ReadAllNormalsOn();
+    reader->ReadAllTensorsOn();
+    reader->ReadAllColorScalarsOn();
+    reader->ReadAllTCoordsOn();
+    reader->ReadAllFieldsOn();
+    return named(reader);
+  }
+  if (extension == ".stl")
+  {
+    return named(vtkSmartPointer<vtkSTLReader>::New());
+  }
+  if (extension == ".ply")
+  {
+    return named(vtkSmartPointer<vtkPLYReader>::New());
+  }
+  return nullptr;
+}
+
+void collectBlocks(vtkDataObject* data, std::vector<vtkSmartPointer<vtkDataSet>>& blocks)
+{
+  if (auto* set = vtkDataSet::SafeDownCast(data))
+  {
+    if (set->GetNumberOfCells() > 0)
+    {
+      blocks.emplace_back(set);
+    }
+    return;
+  }
+  auto* composite = vtkCompositeDataSet::SafeDownCast(data);
+  if (!composite)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(composite->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    collectBlocks(it->GetCurrentDataObject(), blocks);
+  }
+}
+}
+
+bool isDataFile(const std::string& path)
+{
+  static const std::set<std::string> extensions{ ".vtp", ".vtu", ".vts", ".vtr", ".vti", ".vtk", ".vtm", ".stl",
+    ".ply" };
+  return extensions.count(lowerExtension(path)) > 0;
+}
+
+bool isImportedScene(const std::string& path)
+{
+  static const std::set<std::string> extensions{ ".gltf", ".glb", ".3ds", ".wrl" };
+  return extensions.count(lowerExtension(path)) > 0;
+}
+
+std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path)
+{
+  if (std::string why = fileProblem(path); !why.empty())
+  {
+    throw Error(exitcode::badInput, why);
+  }
+  vtkSmartPointer<vtkAlgorithm> reader = readerFor(path);
+  if (!reader)
+  {
+    throw Error(exitcode::badInput, path + ": not a data file lablight reads");
+  }
+  std::string problem;
+  {
+    CapturedErrors errors;
+    const int updated = reader->GetExecutive()->Update();
+    problem = errors.first();
+    if (problem.empty() && (!updated || reader->GetErrorCode() != 0))
+    {
+      problem = "the reader failed";
+    }
+  }
+  if (!problem.empty())
+  {
+    throw Error(exitcode::badInput, path + ": cannot be read: " + problem);
+  }
+  std::vector<vtkSmartPointer<vtkDataSet>> blocks;
+  collectBlocks(reader->GetOutputDataObject(0), blocks);
+  if (blocks.empty())
+  {
+    throw Error(exitcode::badInput, path + ": no cells to draw");
+  }
+  return blocks;
+}
+
+std::vector<vtkSmartPointer<vtkActor>> importScene(const std::string& path, vtkRenderer* renderer)
+{
+  if (std::string why = fileProblem(path); !why.empty())
+  {
+    throw Error(exitcode::badInput, why);
+  }
+  const std::string extension = lowerExtension(path);
+  vtkSmartPointer<vtkImporter> importer;
+  if (extension == ".gltf" || extension == ".glb")
+  {
+    auto gltf = vtkSmartPointer<vtkGLTFImporter>::New();
+    gltf->SetFileName(path.c_str());
+    importer = gltf;
+  }
+  else if (extension == ".3ds")
+  {
+    auto threeDS = vtkSmartPointer<vtk3DSImporter>::New();
+    threeDS->SetFileName(path.c_str());
+    threeDS->ComputeNormalsOn();
+    importer = threeDS;
+  }
+  else
+  {
+    auto vrml = vtkSmartPointer<vtkVRMLImporter>::New();
+    vrml->SetFileName(path.c_str());
+    importer = vrml;
+  }
+  std::set<vtkActor*> before;
+  vtkActorCollection* actors = renderer->GetActors();
+  for (actors->InitTraversal(); vtkActor* actor = actors->GetNextActor();)
+  {
+    before.insert(actor);
+  }
+  const int lights = renderer->GetLights()->GetNumberOfItems();
+  std::string problem;
+  {
+    CapturedErrors errors;
+    importer->SetRenderWindow(renderer->GetRenderWindow());
+    importer->Update();
+    problem = errors.first();
+  }
+  // The scene's lights, or the default rig, light it as lablight's own models.
+  while (renderer->GetLights()->GetNumberOfItems() > lights)
+  {
+    renderer->RemoveLight(vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(lights)));
+  }
+  std::vector<vtkSmartPointer<vtkActor>> imported;
+  for (actors->InitTraversal(); vtkActor* actor = actors->GetNextActor();)
+  {
+    if (!before.count(actor))
+    {
+      imported.emplace_back(actor);
+    }
+  }
+  if (!problem.empty() || imported.empty())
+  {
+    for (vtkActor* actor : imported)
+    {
+      renderer->RemoveActor(actor);
+    }
+    throw Error(exitcode::badInput, path + ": cannot be imported" + (problem.empty() ? ": no meshes" : ": " + problem));
+  }
+  return imported;
+}
+}

@@ -1,0 +1,31 @@
+// Reading what VTK reads: datasets (.vtp .vtu .vts .vtr .vti .vtk .vtm .stl .ply) and other
+// tools' scenes (.gltf .glb .3ds .wrl), with VTK's errors turned into one line naming the file.
+#ifndef LabDataFiles_h
+#define LabDataFiles_h
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkActor;
+class vtkDataSet;
+class vtkRenderer;
+
+namespace lablight
+{
+/// Whether lablight reads the path, by its extension, as a dataset.
+bool isDataFile(const std::string& path);
+/// Whether it reads it as another tool's scene, through a VTK importer.
+bool isImportedScene(const std::string& path);
+
+/// The file's datasets: one, or every non-empty block of a .vtm. Throws Error (bad input)
+/// naming the file when it cannot be read or holds no cells.
+std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path);
+
+/// Imports another tool's scene into the renderer (the first of its window) and gives its
+/// actors; throws Error naming the file when nothing could be imported.
+std::vector<vtkSmartPointer<vtkActor>> importScene(const std::string& path, vtkRenderer* renderer);
+}
+
+#endif
