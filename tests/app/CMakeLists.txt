@@ -24,7 +24,7 @@ add_dependencies(test_lablight_images lablight)
 add_test(NAME test_lablight_images COMMAND test_lablight_images)
 
 lablight_add_test_program(test_scene_builder test_scene_builder.cxx)
-target_link_libraries(test_scene_builder PRIVATE LabLightApp)
+target_link_libraries(test_scene_builder PRIVATE LabLightApp LabLightingReference)
 add_test(NAME test_scene_builder COMMAND test_scene_builder)
 set_tests_properties(test_scene_builder PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 

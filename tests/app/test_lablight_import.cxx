@@ -53,3 +53,27 @@ TEST(LablightImport, NothingImportedIsOneLineAndExitOne)
     EXPECT_EQ(run.err, line);
   }
 }
+
+TEST(LablightImport, TheDefaultRigDoesNotWashOutARealModel)
+{
+  labtest::Run run = render("OBJ/regr01.obj", { "--quiet" });
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const labtest::Image image = labtest::readPng(labtest::binaryPath("tests/out/import.png"));
+  size_t model = 0;
+  size_t white = 0;
+  const std::uint8_t* background = image.at(0, 0);
+  for (int y = 0; y < image.height; ++y)
+  {
+    for (int x = 0; x < image.width; ++x)
+    {
+      const std::uint8_t* p = image.at(x, y);
+      if (!std::equal(p, p + 3, background))
+      {
+        ++model;
+        white += p[0] == 255 && p[1] == 255 && p[2] == 255;
+      }
+    }
+  }
+  ASSERT_GT(model, 1000u) << "the model covers part of the image";
+  EXPECT_LT(static_cast<double>(white) / model, 0.01) << "the old rig clipped 96% of its pixels to white";
+}

@@ -1,5 +1,7 @@
 // Building a scene in VTK: scatter is deterministic, keeps its distance and shares one
-// geometry; point lights get markers; lights come out as the lab's vtkLights.
+// geometry; point lights get markers; lights come out as the lab's vtkLights; the default
+// rig does not clip white.
+#include "LabLightingReference.h"
 #include "LabSceneBuilder.h"
 #include "LabTestSupport.h"
 #include "vtkLabLight.h"
@@ -118,4 +120,28 @@ TEST(SceneBuilder, LightsAndMarkers)
   EXPECT_DOUBLE_EQ(built->scene.markers[0]->GetPosition()[2], 3);
   EXPECT_FALSE(built->scene.markers[1]) << "a directional light has no marker";
   EXPECT_FALSE(built->scene.lights[1]->GetPositional());
+}
+
+// The default rig's lights follow the camera, so their directions are in eye space already.
+TEST(SceneBuilder, TheDefaultRigDoesNotWashOutAWhiteMatteSurface)
+{
+  labref::Lights lights;
+  for (const lablight::LightParameters& light : lablight::defaultLightRig())
+  {
+    ASSERT_TRUE(light.followCamera);
+    lights.directional.push_back(light);
+  }
+  ASSERT_EQ(lights.directional.size(), 2u);
+  const labref::Material matte{ glm::dvec3(1.0), glm::dvec3(0.0), 32.0 };
+  const auto facing = [](const lablight::Vec3& direction)
+  { return glm::normalize(-glm::dvec3(direction[0], direction[1], direction[2])); };
+  const glm::dvec3 p(0, 0, -5);
+  const glm::dvec3 key =
+    labref::shade(p, facing(lights.directional[0].direction), matte, lights, labref::Model::BlinnPhong);
+  const glm::dvec3 fill =
+    labref::shade(p, facing(lights.directional[1].direction), matte, lights, labref::Model::BlinnPhong);
+  EXPECT_LE(key.r, 0.9) << "facing the key light, white must not clip (the old rig gave 1)";
+  EXPECT_GE(key.r, 0.8) << "and still be bright";
+  EXPECT_GE(key.r - fill.r, 0.1) << "the key light's side is visibly brighter than the fill's";
+  EXPECT_NE(key.b, key.r) << "the fill is a little cooler than the key";
 }

@@ -263,12 +263,16 @@ vtkSmartPointer<vtkActor> marker(const LightParameters& light, double radius)
 
 std::vector<LightParameters> defaultLightRig()
 {
+  // A white matte surface facing the key light gets 0.65 (0.1 + 1) from it and 0.25 (0.05 +
+  // 0.62) from the fill, 0.88 in all: bright without clipping, as the lab's a + N.L would at 1.
   LightParameters key;
   key.direction = { 0.35, -0.45, -1 };
+  key.colour = { 0.65, 0.65, 0.65 };
+  key.ambient = 0.1;
   key.followCamera = true;
   LightParameters fill = key; // softer, from the right, so that the key light's shadow side shows
   fill.direction = { -0.6, -0.1, -1 };
-  fill.colour = { 0.45, 0.45, 0.5 };
+  fill.colour = { 0.25, 0.25, 0.28 };
   fill.ambient = 0.05;
   fill.specular = 0.1;
   return { key, fill };
