@@ -25,6 +25,7 @@ add_library(LabLightApp STATIC
   scene/LabDataActors.cxx
   scene/LabDataFiles.cxx
   scene/LabDataLook.cxx
+  scene/LabFileChecks.cxx
   scene/LabJsonFile.cxx
   scene/LabModels.cxx
   scene/LabScene.cxx

@@ -10,11 +10,13 @@
 
 vtkStandardNewMacro(vtkLabOutputWindow);
 
-// VTK writes "ERROR: In file.cxx, line 12\nvtkClass (0x55...): what\n\n": keep "vtkClass: what".
+// VTK writes "ERROR: In file.cxx, line 12\nvtkClass (0x55...): what\n\n": keep "vtkClass: what";
+// of a generic message ("Generic Warning: In file.cxx, line 12\nwhat"), "what".
 std::string vtkLabOutputWindow::OneLine(const std::string& text)
 {
   std::istringstream lines(text);
   std::string first;
+  std::string where;
   for (std::string line; std::getline(lines, line);)
   {
     const size_t object = line.find(" (0x");
@@ -23,12 +25,14 @@ std::string vtkLabOutputWindow::OneLine(const std::string& text)
     {
       return line.substr(0, object) + ": " + line.substr(colon + 3);
     }
-    if (first.empty() && line.find_first_not_of(" \t") != std::string::npos)
+    const bool blank = line.find_first_not_of(" \t") == std::string::npos;
+    const bool location = line.find(": In ") != std::string::npos && line.find(", line ") != std::string::npos;
+    if (first.empty() && !blank)
     {
-      first = line;
+      (location && where.empty() ? where : first) = line;
     }
   }
-  return first;
+  return first.empty() ? where : first;
 }
 
 void vtkLabOutputWindow::Install(bool verbose)
@@ -61,6 +65,10 @@ void vtkLabOutputWindow::DisplayText(const char* text)
       break;
     case MESSAGE_TYPE_WARNING:
     case MESSAGE_TYPE_GENERIC_WARNING:
+      if (this->CaptureWarnings)
+      {
+        this->CaptureWarnings->push_back(OneLine(message));
+      }
       if (this->Verbose)
       {
         std::cerr << "lablight: VTK warning: " << OneLine(message) << "\n";

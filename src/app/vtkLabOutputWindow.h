@@ -23,8 +23,13 @@ public:
   vtkSetMacro(Verbose, bool);
   vtkGetMacro(Verbose, bool);
 
-  /// Where errors go instead of stderr, one line each, while a file is read; null: stderr.
-  void SetCapture(std::vector<std::string>* capture) { this->Capture = capture; }
+  /// Where errors go instead of stderr, one line each, while a file is read (null: stderr);
+  /// and where warnings go besides (readers report some failures as warnings).
+  void SetCapture(std::vector<std::string>* errors, std::vector<std::string>* warnings)
+  {
+    this->Capture = errors;
+    this->CaptureWarnings = warnings;
+  }
 
   void DisplayText(const char* text) override;
 
@@ -41,6 +46,7 @@ private:
 
   bool Verbose = false;
   std::vector<std::string>* Capture = nullptr;
+  std::vector<std::string>* CaptureWarnings = nullptr;
 };
 
 #endif

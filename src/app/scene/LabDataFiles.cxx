@@ -2,6 +2,7 @@
 
 #include "LabError.h"
 #include "LabExitCode.h"
+#include "LabFileChecks.h"
 #include "LabScene.h"
 #include "vtkLabOutputWindow.h"
 
@@ -34,6 +35,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <new>
 #include <set>
 
 namespace lablight
@@ -57,21 +59,29 @@ public:
   {
     auto* lab = vtkLabOutputWindow::SafeDownCast(this->Previous);
     this->Window->SetVerbose(lab && lab->GetVerbose());
-    this->Window->SetCapture(&this->Lines);
+    this->Window->SetCapture(&this->Lines, &this->Warnings);
     vtkOutputWindow::SetInstance(this->Window);
   }
   ~CapturedErrors() { vtkOutputWindow::SetInstance(this->Previous); }
   CapturedErrors(const CapturedErrors&) = delete;
   CapturedErrors& operator=(const CapturedErrors&) = delete;
 
-  // The first error, without the VTK class that printed it; empty when none.
+  // The first error, without the VTK class that printed it; empty when none. VTK's legacy
+  // reader reports a short read as a warning that says "Error".
   std::string first() const
   {
-    if (this->Lines.empty())
+    std::string line = this->Lines.empty() ? std::string() : this->Lines.front();
+    for (const std::string& warning : this->Warnings)
+    {
+      if (line.empty() && warning.find("Error") != std::string::npos)
+      {
+        line = warning;
+      }
+    }
+    if (line.empty())
     {
       return {};
     }
-    const std::string& line = this->Lines.front();
     const size_t colon = line.find(": ");
     return line.rfind("vtk", 0) == 0 && colon != std::string::npos ? line.substr(colon + 2) : line;
   }
@@ -80,6 +90,7 @@ private:
   vtkSmartPointer<vtkOutputWindow> Previous;
   vtkNew<vtkLabOutputWindow> Window;
   std::vector<std::string> Lines;
+  std::vector<std::string> Warnings;
 };
 
 vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& path)
@@ -180,6 +191,14 @@ std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path)
   {
     throw Error(exitcode::badInput, why);
   }
+  const std::string extension = lowerExtension(path);
+  if (std::string why = extension == ".stl" ? stlProblem(path)
+        : extension == ".ply"               ? plyProblem(path)
+                                            : "";
+      !why.empty())
+  {
+    throw Error(exitcode::badInput, path + ": " + why);
+  }
   vtkSmartPointer<vtkAlgorithm> reader = readerFor(path);
   if (!reader)
   {
@@ -188,8 +207,16 @@ std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path)
   std::string problem;
   {
     CapturedErrors errors;
-    const int updated = reader->GetExecutive()->Update();
-    problem = errors.first();
+    int updated = 0;
+    try
+    {
+      updated = reader->GetExecutive()->Update();
+    }
+    catch (const std::bad_alloc&) // the XML readers allocate what the file declares
+    {
+      problem = "it declares more data than this machine's memory holds";
+    }
+    problem = problem.empty() ? errors.first() : problem;
     if (problem.empty() && (!updated || reader->GetErrorCode() != 0))
     {
       problem = "the reader failed";
@@ -246,8 +273,15 @@ std::vector<vtkSmartPointer<vtkActor>> importScene(const std::string& path, vtkR
   {
     CapturedErrors errors;
     importer->SetRenderWindow(renderer->GetRenderWindow());
-    importer->Update();
-    problem = errors.first();
+    try
+    {
+      importer->Update();
+    }
+    catch (const std::exception& e) // vtkGLTFImporter's JSON parser and allocations throw
+    {
+      problem = e.what();
+    }
+    problem = problem.empty() ? errors.first() : problem;
   }
   // The scene's lights, or the default rig, light it as lablight's own models.
   while (renderer->GetLights()->GetNumberOfItems() > lights)
