@@ -289,6 +289,7 @@ std::vector<vtkSmartPointer<vtkActor>> importScene(const std::string& path, vtkR
     renderer->RemoveLight(vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(lights)));
   }
   std::vector<vtkSmartPointer<vtkActor>> imported;
+  actors = renderer->GetActors(); // the renderer makes the collection afresh from its props
   for (actors->InitTraversal(); vtkActor* actor = actors->GetNextActor();)
   {
     if (!before.count(actor))
