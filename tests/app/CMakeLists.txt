@@ -23,6 +23,13 @@ target_link_libraries(test_lablight_images PRIVATE LabHostileImages)
 add_dependencies(test_lablight_images lablight)
 add_test(NAME test_lablight_images COMMAND test_lablight_images)
 
+# Data files: every format written by VTK's writers, real files of assimp-testmodels, bad ones.
+lablight_add_test_program(test_data_files test_data_files.cxx)
+target_link_libraries(test_data_files PRIVATE LabLightApp)
+add_dependencies(test_data_files lablight)
+add_test(NAME test_data_files COMMAND test_data_files)
+set_tests_properties(test_data_files PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
 lablight_add_test_program(test_scene_builder test_scene_builder.cxx)
 target_link_libraries(test_scene_builder PRIVATE LabLightApp LabLightingReference)
 add_test(NAME test_scene_builder COMMAND test_scene_builder)

@@ -21,9 +21,11 @@
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPLYReader.h>
+#include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSTLReader.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkVRMLImporter.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLMultiBlockDataReader.h>
@@ -148,6 +150,20 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& path)
   return nullptr;
 }
 
+// Colours of 0 or 1 cast to bytes, back to 0 or 255 (VTK's PLY reader does not scale floats).
+void scaleUnitColours(vtkDataArray* colours)
+{
+  auto* bytes = vtkUnsignedCharArray::SafeDownCast(colours);
+  if (!bytes)
+  {
+    return;
+  }
+  for (vtkIdType i = 0; i < bytes->GetNumberOfValues(); ++i)
+  {
+    bytes->SetValue(i, bytes->GetValue(i) ? 255 : 0);
+  }
+}
+
 void collectBlocks(vtkDataObject* data, std::vector<vtkSmartPointer<vtkDataSet>>& blocks)
 {
   if (auto* set = vtkDataSet::SafeDownCast(data))
@@ -228,6 +244,13 @@ std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path)
   }
   std::vector<vtkSmartPointer<vtkDataSet>> blocks;
   collectBlocks(reader->GetOutputDataObject(0), blocks);
+  if (extension == ".ply" && plyHasFloatColours(path))
+  {
+    for (vtkDataSet* block : blocks)
+    {
+      scaleUnitColours(block->GetPointData()->GetScalars());
+    }
+  }
   if (blocks.empty())
   {
     throw Error(exitcode::badInput, path + ": no cells to draw");

@@ -213,4 +213,18 @@ std::string plyProblem(const std::string& path)
     ? "the body has " + std::to_string(lines) + " lines, the header declares " + std::to_string(declared) + " elements"
     : std::string();
 }
+
+bool plyHasFloatColours(const std::string& path)
+{
+  const std::string text = readAll(path);
+  const std::string header = text.substr(0, text.find("end_header"));
+  for (const char* type : { "float", "float32", "double", "float64" })
+  {
+    if (header.find(std::string("property ") + type + " red") != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
 }

@@ -1,0 +1,425 @@
+// Data files through lablight: each format the tests write opens with the cells it holds
+// and renders non-blank, coloured by its arrays; real files of Debian's assimp-testmodels do
+// too; bad, truncated and lying files of each format are one line naming the file, exit 1.
+#include "LabDataActors.h"
+#include "LabDataFiles.h"
+#include "LabError.h"
+#include "LabProcess.h"
+#include "LabTestSupport.h"
+
+#include <vtkActor.h>
+#include <vtkAppendFilter.h>
+#include <vtkCellArray.h>
+#include <vtkDataSetWriter.h>
+#include <vtkDoubleArray.h>
+#include <vtkElevationFilter.h>
+#include <vtkImageData.h>
+#include <vtkImageDataToPointSet.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPLYWriter.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRTAnalyticSource.h>
+#include <vtkRectilinearGrid.h>
+#include <vtkSTLWriter.h>
+#include <vtkSphereSource.h>
+#include <vtkStructuredGrid.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtkXMLMultiBlockDataWriter.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLRectilinearGridWriter.h>
+#include <vtkXMLStructuredGridWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+std::string folder()
+{
+  const std::string path = labtest::binaryPath("tests/out/data");
+  fs::create_directories(path);
+  return path;
+}
+
+// VTK's wavelet on 8x8x8 cells: the point array RTData.
+vtkSmartPointer<vtkImageData> wavelet()
+{
+  vtkNew<vtkRTAnalyticSource> source;
+  source->SetWholeExtent(-4, 4, -4, 4, -4, 4);
+  source->Update();
+  return source->GetOutput();
+}
+
+// A sphere of 96 triangles with the point array Elevation and RGB colours.
+vtkSmartPointer<vtkPolyData> sphere()
+{
+  vtkNew<vtkSphereSource> source;
+  vtkNew<vtkElevationFilter> elevation;
+  elevation->SetInputConnection(source->GetOutputPort());
+  elevation->Update();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->DeepCopy(elevation->GetOutput());
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetName("RGB");
+  colours->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    colours->InsertNextTuple3(200, 100, static_cast<double>(i % 256));
+  }
+  data->GetPointData()->AddArray(colours);
+  return data;
+}
+
+vtkSmartPointer<vtkRectilinearGrid> rectilinear(vtkImageData* image)
+{
+  auto grid = vtkSmartPointer<vtkRectilinearGrid>::New();
+  grid->SetDimensions(image->GetDimensions());
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    vtkNew<vtkDoubleArray> coordinates;
+    for (int i = 0; i < image->GetDimensions()[axis]; ++i)
+    {
+      coordinates->InsertNextValue(-4 + i * (1 + 0.1 * i)); // unevenly spaced
+    }
+    axis == 0     ? grid->SetXCoordinates(coordinates)
+      : axis == 1 ? grid->SetYCoordinates(coordinates)
+                  : grid->SetZCoordinates(coordinates);
+  }
+  grid->GetPointData()->ShallowCopy(image->GetPointData());
+  return grid;
+}
+
+// One quadratic tetrahedron: its faces are curved, drawn subdivided.
+vtkSmartPointer<vtkUnstructuredGrid> quadraticTetra()
+{
+  const double corners[10][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 0.5, -0.1, 0 }, { 0.6, 0.6, 0 },
+    { -0.1, 0.5, 0 }, { 0, -0.1, 0.5 }, { 0.6, 0, 0.6 }, { 0, 0.6, 0.6 } };
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("T");
+  vtkIdType ids[10];
+  for (int i = 0; i < 10; ++i)
+  {
+    ids[i] = points->InsertNextPoint(corners[i]);
+    values->InsertNextValue(i);
+  }
+  grid->SetPoints(points);
+  grid->InsertNextCell(VTK_QUADRATIC_TETRA, 10, ids);
+  grid->GetPointData()->AddArray(values);
+  return grid;
+}
+
+template <class Writer>
+std::string write(const std::string& name, vtkDataObject* data, bool binary = false)
+{
+  const std::string path = folder() + "/" + name;
+  vtkNew<Writer> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(data);
+  if constexpr (std::is_base_of_v<vtkDataWriter, Writer> || std::is_same_v<Writer, vtkSTLWriter> ||
+    std::is_same_v<Writer, vtkPLYWriter>)
+  {
+    binary ? writer->SetFileTypeToBinary() : writer->SetFileTypeToASCII();
+  }
+  EXPECT_EQ(writer->Write(), 1) << path;
+  return path;
+}
+
+struct Written
+{
+  std::string path;
+  vtkIdType cells; // in all its blocks
+  std::string scalars;
+};
+
+// Every format, as VTK writes it.
+std::vector<Written> everyFormat()
+{
+  vtkSmartPointer<vtkImageData> image = wavelet();
+  vtkSmartPointer<vtkPolyData> ball = sphere();
+  vtkNew<vtkAppendFilter> unstructured;
+  unstructured->AddInputData(image);
+  unstructured->Update();
+  vtkNew<vtkImageDataToPointSet> structured;
+  structured->SetInputData(image);
+  structured->Update();
+  vtkSmartPointer<vtkRectilinearGrid> grid = rectilinear(image);
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  blocks->SetNumberOfBlocks(2);
+  blocks->SetBlock(0, ball);
+  blocks->SetBlock(1, image);
+  std::vector<Written> files{
+    { write<vtkXMLPolyDataWriter>("sphere.vtp", ball), 96, "Elevation" },
+    { write<vtkXMLUnstructuredGridWriter>("wavelet.vtu", unstructured->GetOutput()), 512, "RTData" },
+    { write<vtkXMLStructuredGridWriter>("wavelet.vts", structured->GetOutput()), 512, "RTData" },
+    { write<vtkXMLRectilinearGridWriter>("wavelet.vtr", grid), 512, "RTData" },
+    { write<vtkXMLImageDataWriter>("wavelet.vti", image), 512, "RTData" },
+    { write<vtkXMLMultiBlockDataWriter>("blocks.vtm", blocks), 96 + 512, "RTData" },
+    { write<vtkDataSetWriter>("sphere.vtk", ball, true), 96, "Elevation" },
+    { write<vtkDataSetWriter>("wavelet-unstructured.vtk", unstructured->GetOutput()), 512, "RTData" },
+    { write<vtkDataSetWriter>("wavelet-structured.vtk", structured->GetOutput(), true), 512, "RTData" },
+    { write<vtkDataSetWriter>("wavelet-rectilinear.vtk", grid), 512, "RTData" },
+    { write<vtkDataSetWriter>("wavelet-image.vtk", image, true), 512, "RTData" },
+    { write<vtkSTLWriter>("sphere.stl", ball, true), 96, "" },
+    { write<vtkSTLWriter>("sphere-ascii.stl", ball), 96, "" },
+    { write<vtkXMLUnstructuredGridWriter>("quadratic.vtu", quadraticTetra()), 1, "T" },
+  };
+  vtkNew<vtkPLYWriter> ply; // with its colours: the writer takes them from a named array
+  ply->SetArrayName("RGB");
+  ply->SetFileName((folder() + "/sphere.ply").c_str());
+  ply->SetInputData(ball);
+  ply->SetFileTypeToBinary();
+  EXPECT_EQ(ply->Write(), 1);
+  files.push_back({ folder() + "/sphere.ply", 96, "" });
+  return files;
+}
+
+labtest::Run render(std::vector<std::string> arguments, const std::string& image = "data.png")
+{
+  arguments.insert(
+    arguments.end(), { "--output", folder() + "/" + image, "--resolution", "160,120", "--backend", "egl" });
+  return labtest::runLablight(arguments, { { "DISPLAY", std::nullopt } });
+}
+
+// The error line is exactly one, naming the file.
+void expectOneLine(const labtest::Run& run, const std::string& path)
+{
+  EXPECT_EQ(run.exitCode, 1) << path << ": " << run.err;
+  EXPECT_EQ(run.err.rfind("lablight: " + path + ": ", 0), 0u) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
+std::string readAll(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void writeText(const std::string& path, const std::string& text)
+{
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+vtkIdType drawnCells(const lablight::DataActors& built)
+{
+  vtkIdType cells = 0;
+  for (vtkActor* actor : built.actors)
+  {
+    cells += vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput())->GetNumberOfCells();
+  }
+  return cells;
+}
+}
+
+TEST(DataFiles, EveryFormatOpensWithItsCells)
+{
+  for (const Written& file : everyFormat())
+  {
+    SCOPED_TRACE(file.path);
+    std::vector<vtkSmartPointer<vtkDataSet>> blocks = lablight::readDataFile(file.path);
+    vtkIdType cells = 0;
+    for (vtkDataSet* block : blocks)
+    {
+      cells += block->GetNumberOfCells();
+    }
+    EXPECT_EQ(cells, file.cells);
+    const lablight::DataActors built = lablight::dataActors(file.path, blocks, {});
+    EXPECT_GT(drawnCells(built), 0);
+  }
+}
+
+TEST(DataFiles, OuterSurfacesAndQuadraticCells)
+{
+  const std::string image = write<vtkXMLImageDataWriter>("surface.vti", wavelet());
+  EXPECT_EQ(drawnCells(lablight::dataActors(image, lablight::readDataFile(image), {})), 6 * 8 * 8)
+    << "the six faces of the 8x8x8 block, not its 512 cells";
+  const std::string tetra = write<vtkXMLUnstructuredGridWriter>("tetra.vtu", quadraticTetra());
+  EXPECT_GT(drawnCells(lablight::dataActors(tetra, lablight::readDataFile(tetra), {})), 4 * 4)
+    << "each curved face subdivided";
+}
+
+TEST(DataFiles, EveryFormatRendersColouredByItsArrays)
+{
+  for (const Written& file : everyFormat())
+  {
+    std::vector<std::string> arguments{ file.path };
+    if (!file.scalars.empty())
+    {
+      arguments.insert(arguments.end(), { "--scalars", file.scalars });
+    }
+    const labtest::Run run = render(arguments);
+    ASSERT_EQ(run.exitCode, 0) << file.path << ": " << run.err;
+    EXPECT_EQ(run.err, "");
+    const labtest::Image image = labtest::readPng(folder() + "/data.png");
+    EXPECT_GT(labtest::luminanceDeviation(image), 5.0) << file.path << " renders non-blank";
+  }
+}
+
+TEST(DataFiles, ColoursComeFromTheArrayThroughTheColormap)
+{
+  const std::string path = write<vtkXMLPolyDataWriter>("colours.vtp", sphere());
+  const auto colourful = [](const labtest::Image& image)
+  {
+    int most = 0; // the largest spread of one pixel's channels: 0 for grey
+    for (size_t p = 0; p + 2 < image.rgb.size(); p += 3)
+    {
+      most = std::max(most,
+        std::max({ image.rgb[p], image.rgb[p + 1], image.rgb[p + 2] }) -
+          std::min({ image.rgb[p], image.rgb[p + 1], image.rgb[p + 2] }));
+    }
+    return most;
+  };
+  ASSERT_EQ(render({ path, "--scalars", "Elevation", "--colormap", "grayscale" }).exitCode, 0);
+  EXPECT_LE(colourful(labtest::readPng(folder() + "/data.png")), 12) << "grayscale under near-white lights";
+  ASSERT_EQ(render({ path, "--scalars", "Elevation", "--colormap", "inferno" }).exitCode, 0);
+  EXPECT_GT(colourful(labtest::readPng(folder() + "/data.png")), 100) << "inferno's reds and purples";
+  ASSERT_EQ(render({ path, "--scalars", "RGB" }).exitCode, 0) << "RGB colours used as they are";
+  ASSERT_EQ(render({ path, "--scalars", "point:Normals:2", "--scalar-bar" }).exitCode, 0);
+  ASSERT_EQ(render({ path, "--scalars", "Normals:magnitude", "--range", "0,2" }).exitCode, 0);
+}
+
+TEST(DataFiles, AnUnknownArrayListsTheFilesArrays)
+{
+  const std::string path = write<vtkXMLPolyDataWriter>("arrays.vtp", sphere());
+  labtest::Run run = render({ path, "--scalars", "pressure" });
+  expectOneLine(run, path);
+  EXPECT_EQ(run.err,
+    "lablight: " + path + ": no array 'pressure' (point arrays: Normals, Elevation, RGB; cell arrays: none)\n");
+  run = render({ path, "--scalars", "cell:Elevation" });
+  expectOneLine(run, path);
+  EXPECT_NE(run.err.find("no array 'cell:Elevation'"), std::string::npos) << run.err;
+  run = render({ path, "--scalars", "Normals:3" });
+  EXPECT_EQ(run.err, "lablight: " + path + ": array 'Normals' has 3 components; component 3 is beyond them\n");
+  EXPECT_EQ(render({ path, "--colormap", "jet" }).exitCode, 2);
+}
+
+TEST(DataFiles, TruncatedAndGarbledFilesAreOneLineAndExitOne)
+{
+  for (const Written& file : everyFormat())
+  {
+    if (fs::path(file.path).extension() == ".vtm")
+    {
+      continue; // its blocks are files of their own; cut below
+    }
+    const std::string text = readAll(file.path);
+    const std::string stem = fs::path(file.path).stem().string();
+    const std::string extension = fs::path(file.path).extension().string();
+    const std::string cut = folder() + "/cut-" + stem + extension;
+    writeText(cut, text.substr(0, text.size() / 2));
+    expectOneLine(render({ cut }), cut);
+    const std::string garbled = folder() + "/garbled-" + stem + extension;
+    writeText(garbled, std::string(text.size() / 3, '\x07') + "\xff\xfe garbage");
+    expectOneLine(render({ garbled }), garbled);
+    const std::string empty = folder() + "/empty-" + stem + extension;
+    writeText(empty, "");
+    expectOneLine(render({ empty }), empty);
+  }
+  const std::string multiblock = folder() + "/missing-block.vtm";
+  writeText(multiblock,
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\">\n<vtkMultiBlockDataSet>\n"
+    "<DataSet index=\"0\" file=\"nowhere/none.vtp\"/>\n</vtkMultiBlockDataSet>\n</VTKFile>\n");
+  expectOneLine(render({ multiblock }), multiblock);
+}
+
+TEST(DataFiles, HugeDeclaredSizesFailFastInOneLine)
+{
+  const std::string legacy = folder() + "/huge.vtk";
+  writeText(legacy, "# vtk DataFile Version 3.0\nhuge\nASCII\nDATASET POLYDATA\nPOINTS 4000000000000 float\n0 0 0\n");
+  expectOneLine(render({ legacy }), legacy);
+  const std::string ply = folder() + "/huge.ply";
+  writeText(ply,
+    "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000000\nproperty float x\n"
+    "element face 4000000000\nproperty list uchar int vertex_indices\nend_header\nabcd");
+  expectOneLine(render({ ply }), ply);
+  std::string stl(84, '\0');
+  stl[80] = stl[81] = stl[82] = stl[83] = '\xff'; // 4294967295 triangles
+  const std::string binary = folder() + "/huge.stl";
+  writeText(binary, stl + std::string(50, '\0'));
+  expectOneLine(render({ binary }), binary);
+  vtkNew<vtkAppendFilter> unstructured;
+  unstructured->AddInputData(wavelet());
+  unstructured->Update();
+  std::string vtu = readAll(write<vtkXMLUnstructuredGridWriter>("big.vtu", unstructured->GetOutput()));
+  const size_t at = vtu.find("NumberOfPoints=\"729\"");
+  ASSERT_NE(at, std::string::npos);
+  vtu.replace(at, std::string("NumberOfPoints=\"729\"").size(), "NumberOfPoints=\"4000000000000\"");
+  const std::string xml = folder() + "/huge.vtu";
+  writeText(xml, vtu);
+  expectOneLine(render({ xml }), xml);
+}
+
+TEST(DataFiles, SceneDataObjectsHaveTheLookKeys)
+{
+  write<vtkXMLImageDataWriter>("scene-wavelet.vti", wavelet());
+  const std::string scene = folder() + "/data-scene.json";
+  writeText(scene, R"({"objects": [{"data": "scene-wavelet.vti", "position": [1, 0, 0], "scalars": "RTData",
+    "colormap": "cool-warm", "range": [40, 260], "scalar_bar": true, "iso": [150],
+    "representation": "surface-with-edges", "material": {"Ks": [0.2, 0.2, 0.2], "Ns": 64}}]})");
+  const labtest::Run run = render({ scene });
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_GT(labtest::luminanceDeviation(labtest::readPng(folder() + "/data.png")), 5.0);
+  writeText(scene, R"({"objects": [{"data": "scene-wavelet.vti", "colormap": "jet"}]})");
+  EXPECT_EQ(render({ scene }).err,
+    "lablight: " + scene +
+      ": objects[0].colormap: unknown value 'jet' (expected viridis, inferno, cool-warm, grayscale, rainbow)\n");
+}
+
+// Real files that this project did not write: Debian's assimp-testmodels (packages.txt).
+TEST(DataFiles, RealFilesOpenWithTheirCells)
+{
+  const fs::path corpus = "/usr/share/assimp/models";
+  ASSERT_TRUE(fs::is_directory(corpus / "STL")) << "install assimp-testmodels (packages.txt)";
+  for (const auto& [file, cells] :
+    std::vector<std::pair<std::string, vtkIdType>>{ { "STL/Spider_binary.stl", 1312 }, { "STL/Spider_ascii.stl", 1312 },
+      { "STL/Wuson.stl", 3732 }, { "STL/sphereWithHole.stl", 285 }, { "PLY/Wuson.ply", 3732 }, { "PLY/cube.ply", 6 },
+      { "PLY/cube_binary.ply", 12 }, { "PLY/float-color.ply", 1 } })
+  {
+    const std::string path = (corpus / file).string();
+    SCOPED_TRACE(path);
+    vtkIdType read = 0;
+    for (vtkDataSet* block : lablight::readDataFile(path))
+    {
+      read += block->GetNumberOfCells();
+    }
+    EXPECT_EQ(read, cells);
+    const labtest::Run run = render({ path });
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_GT(labtest::luminanceDeviation(labtest::readPng(folder() + "/data.png")), 2.0);
+  }
+  // Its pond.0.ply is 69 bytes shorter than its header declares (VTK reads past the end).
+  const std::string pond = (corpus / "PLY/pond.0.ply").string();
+  const labtest::Run run = render({ pond });
+  expectOneLine(run, pond);
+  EXPECT_NE(run.err.find("the body ends before the 70051 'vertex'"), std::string::npos) << run.err;
+}
+
+TEST(DataFiles, OtherToolsScenesImportUnderTheLabShading)
+{
+  const fs::path corpus = "/usr/share/assimp/models";
+  for (const std::string file : { "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
+         "glTF2/BoxTextured-glTF/BoxTextured.gltf", "3DS/fels.3ds", "WRL/Wuson.wrl" })
+  {
+    const std::string path = (corpus / file).string();
+    const labtest::Run run = render({ path });
+    EXPECT_EQ(run.exitCode, 0) << path << ": " << run.err;
+    EXPECT_GT(labtest::luminanceDeviation(labtest::readPng(folder() + "/data.png")), 2.0) << path;
+  }
+  const std::string bad = folder() + "/bad.glb";
+  writeText(bad, "glTF\x02\0\0\0 not really");
+  expectOneLine(render({ bad }), bad);
+  const std::string badJson = folder() + "/bad.gltf";
+  writeText(badJson, "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [");
+  expectOneLine(render({ badJson }), badJson);
+}
