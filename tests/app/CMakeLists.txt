@@ -30,6 +30,12 @@ add_dependencies(test_data_files lablight)
 add_test(NAME test_data_files COMMAND test_data_files)
 set_tests_properties(test_data_files PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 
+# Colouring by an array against the CPU reference, with tests/shading's feature scene.
+lablight_add_test_program(test_data_colouring test_data_colouring.cxx)
+target_include_directories(test_data_colouring PRIVATE ${PROJECT_SOURCE_DIR}/tests/shading)
+target_link_libraries(test_data_colouring PRIVATE LabLightApp LabFeatureScene)
+lablight_add_backend_test(test_data_colouring)
+
 lablight_add_test_program(test_scene_builder test_scene_builder.cxx)
 target_link_libraries(test_scene_builder PRIVATE LabLightApp LabLightingReference)
 add_test(NAME test_scene_builder COMMAND test_scene_builder)
