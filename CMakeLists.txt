@@ -66,7 +66,7 @@ include(LabLightPackage)
 add_subdirectory(python)
 
 add_subdirectory(src/app)
-install(DIRECTORY data/scenes data/models DESTINATION ${CMAKE_INSTALL_DATADIR}/lablight)
+install(DIRECTORY data/scenes data/models data/volumes DESTINATION ${CMAKE_INSTALL_DATADIR}/lablight)
 
 include(CTest)
 if(BUILD_TESTING)
