@@ -30,6 +30,18 @@ add_dependencies(test_data_files lablight)
 add_test(NAME test_data_files COMMAND test_data_files)
 set_tests_properties(test_data_files PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 
+# Real files from Debian packages (mayavi2's data), fetched into a cache by a fixture; none
+# is committed.
+set(LABLIGHT_TEST_DATA ${PROJECT_BINARY_DIR}/test-data CACHE PATH "Where scripts/fetch-test-data caches real files")
+add_test(NAME fetch_test_data COMMAND ${PROJECT_SOURCE_DIR}/scripts/fetch-test-data ${LABLIGHT_TEST_DATA})
+set_tests_properties(fetch_test_data PROPERTIES FIXTURES_SETUP real_data TIMEOUT 300)
+lablight_add_test_program(test_real_data test_real_data.cxx)
+target_link_libraries(test_real_data PRIVATE LabLightApp)
+target_compile_definitions(test_real_data PRIVATE LABLIGHT_TEST_DATA="${LABLIGHT_TEST_DATA}")
+add_dependencies(test_real_data lablight)
+add_test(NAME test_real_data COMMAND test_real_data)
+set_tests_properties(test_real_data PROPERTIES FIXTURES_REQUIRED real_data ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
 # Colouring by an array against the CPU reference, with tests/shading's feature scene.
 lablight_add_test_program(test_data_colouring test_data_colouring.cxx)
 target_include_directories(test_data_colouring PRIVATE ${PROJECT_SOURCE_DIR}/tests/shading)

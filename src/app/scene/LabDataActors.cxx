@@ -10,6 +10,7 @@
 #include <vtkContourFilter.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkFlyingEdges3D.h>
+#include <vtkGeometryFilter.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -155,7 +156,14 @@ vtkSmartPointer<vtkPolyData> surfaceOf(vtkDataSet* data)
   surface->SetNonlinearSubdivisionLevel(2); // quadratic cells drawn curved
   surface->SetInputData(data);
   surface->Update();
-  return surface->GetOutput();
+  if (surface->GetOutput()->GetNumberOfCells() > 0)
+  {
+    return surface->GetOutput();
+  }
+  vtkNew<vtkGeometryFilter> geometry; // 1D structured data, which the surface filter drops: its lines
+  geometry->SetInputData(data);
+  geometry->Update();
+  return geometry->GetOutput();
 }
 
 bool directColours(vtkDataArray* array, const ScalarsChoice& choice)

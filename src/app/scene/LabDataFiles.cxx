@@ -44,14 +44,6 @@ namespace lablight
 {
 namespace
 {
-std::string lowerExtension(const std::string& path)
-{
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 // VTK's errors while a file is read, kept as lines instead of printed.
 class CapturedErrors
 {
@@ -186,6 +178,14 @@ void collectBlocks(vtkDataObject* data, std::vector<vtkSmartPointer<vtkDataSet>>
     collectBlocks(it->GetCurrentDataObject(), blocks);
   }
 }
+}
+
+std::string lowerExtension(const std::string& path)
+{
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
 }
 
 bool isDataFile(const std::string& path)

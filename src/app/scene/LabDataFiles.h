@@ -14,6 +14,8 @@ class vtkRenderer;
 
 namespace lablight
 {
+/// The path's extension in lower case, with its dot (".vtu"), or empty.
+std::string lowerExtension(const std::string& path);
 /// Whether lablight reads the path, by its extension, as a dataset.
 bool isDataFile(const std::string& path);
 /// Whether it reads it as another tool's scene, through a VTK importer.

@@ -123,8 +123,8 @@ std::string stlProblem(const std::string& path)
   }
   if (declared > text.size())
   {
-    return "truncated: its header declares " + std::to_string(triangles) + " triangles, the file holds " +
-      std::to_string((text.size() - 84) / 50);
+    return std::string(ascii ? "" : "neither ASCII (which begins with 'solid') nor binary: ") + "its header declares " +
+      std::to_string(triangles) + " triangles, the file holds " + std::to_string((text.size() - 84) / 50);
   }
   return {};
 }

@@ -8,7 +8,7 @@
 
 namespace lablight
 {
-/// Why the STL file cannot be what it says ("declares 96 triangles, holds 40"), or empty.
+/// Why the STL file cannot be what it says ("its header declares 96 triangles, the file holds 40"), or empty.
 std::string stlProblem(const std::string& path);
 /// Why the PLY file's header is bad or its body is shorter than the header declares, or empty.
 std::string plyProblem(const std::string& path);

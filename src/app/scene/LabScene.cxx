@@ -7,7 +7,6 @@
 #include "LabJsonFile.h"
 #include "LabValueRanges.h"
 
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 
@@ -378,16 +377,6 @@ Scene loadScene(const std::string& path)
 
 namespace
 {
-std::string lowerExtension(const std::string& path)
-{
-  std::string extension = fs::path(path).extension().string();
-  for (char& c : extension)
-  {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return extension;
-}
-
 template <class T>
 void replaceIfGiven(std::optional<T>& target, const std::optional<T>& given)
 {
