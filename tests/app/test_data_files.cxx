@@ -6,10 +6,12 @@
 #include "LabError.h"
 #include "LabProcess.h"
 #include "LabTestSupport.h"
+#include "vtkLabShading.h"
 
 #include <vtkActor.h>
 #include <vtkAppendFilter.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataSetWriter.h>
 #include <vtkDoubleArray.h>
 #include <vtkElevationFilter.h>
@@ -22,9 +24,12 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkRTAnalyticSource.h>
 #include <vtkRectilinearGrid.h>
 #include <vtkSTLWriter.h>
+#include <vtkScalarBarActor.h>
+#include <vtkScalarsToColors.h>
 #include <vtkSphereSource.h>
 #include <vtkStructuredGrid.h>
 #include <vtkUnsignedCharArray.h>
@@ -38,6 +43,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -422,4 +428,85 @@ TEST(DataFiles, OtherToolsScenesImportUnderTheLabShading)
   const std::string badJson = folder() + "/bad.gltf";
   writeText(badJson, "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [");
   expectOneLine(render({ badJson }), badJson);
+}
+
+TEST(DataFiles, TheLookSetsTheMaterialRepresentationAndColourMapping)
+{
+  const std::string path = write<vtkXMLPolyDataWriter>("look.vtp", sphere());
+  lablight::DataLook look;
+  look.representation = lablight::Representation::SurfaceWithEdges;
+  look.pointSize = 4;
+  look.lineWidth = 3;
+  look.opacity = 0.5;
+  look.material = lablight::MaterialSpec{ lablight::Vec3{ 0.2, 0.4, 0.6 }, lablight::Vec3{ 0.1, 0.2, 0.3 }, 200.0 };
+  lablight::DataActors built = lablight::dataActors(path, lablight::readDataFile(path), look);
+  ASSERT_EQ(built.actors.size(), 1u);
+  vtkProperty* property = built.actors[0]->GetProperty();
+  EXPECT_TRUE(property->GetEdgeVisibility());
+  EXPECT_EQ(property->GetRepresentation(), VTK_SURFACE);
+  EXPECT_EQ(property->GetPointSize(), 4);
+  EXPECT_EQ(property->GetLineWidth(), 3);
+  EXPECT_EQ(property->GetOpacity(), 0.5);
+  EXPECT_EQ(property->GetDiffuseColor()[2], 0.6) << "no scalars: the material's Kd";
+  EXPECT_EQ(property->GetSpecular(), 1);
+  EXPECT_EQ(property->GetSpecularColor()[1], 0.2);
+  EXPECT_EQ(vtkLabShading::GetShininess(property), 200) << "Ns above VTK's 128";
+  EXPECT_FALSE(built.actors[0]->GetMapper()->GetScalarVisibility());
+  EXPECT_FALSE(built.scalarBar);
+
+  look = {};
+  look.scalars = lablight::parseScalars("Elevation");
+  look.nanColour = lablight::Vec3{ 1, 0, 1 };
+  look.scalarBar = true;
+  built = lablight::dataActors(path, lablight::readDataFile(path), look);
+  vtkMapper* mapper = built.actors[0]->GetMapper();
+  EXPECT_TRUE(mapper->GetScalarVisibility());
+  EXPECT_EQ(mapper->GetScalarMode(), VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  EXPECT_EQ(std::string(mapper->GetArrayName()), "Elevation");
+  EXPECT_EQ(mapper->GetColorMode(), VTK_COLOR_MODE_MAP_SCALARS);
+  EXPECT_EQ(built.actors[0]->GetProperty()->GetDiffuseColor()[0], 1) << "the mapped colour is Kd";
+  const double* range = mapper->GetLookupTable()->GetRange();
+  EXPECT_NEAR(range[0], 0.0, 1e-6) << "the data's range";
+  EXPECT_NEAR(range[1], 0.5, 1e-6);
+  double nan[3];
+  mapper->GetLookupTable()->GetColor(std::nan(""), nan);
+  EXPECT_EQ(nan[0], 1);
+  EXPECT_EQ(nan[1], 0);
+  ASSERT_TRUE(built.scalarBar);
+  EXPECT_EQ(std::string(built.scalarBar->GetTitle()), "Elevation");
+
+  look.scalars = lablight::parseScalars("RGB");
+  built = lablight::dataActors(path, lablight::readDataFile(path), look); // the actors own the mappers
+  mapper = built.actors[0]->GetMapper();
+  EXPECT_EQ(mapper->GetColorMode(), VTK_COLOR_MODE_DIRECT_SCALARS) << "unsigned char RGB used as it is";
+  look.scalars = lablight::parseScalars("RGB:1");
+  built = lablight::dataActors(path, lablight::readDataFile(path), look);
+  mapper = built.actors[0]->GetMapper();
+  EXPECT_EQ(mapper->GetColorMode(), VTK_COLOR_MODE_MAP_SCALARS) << "one component of it is mapped";
+  EXPECT_EQ(mapper->GetLookupTable()->GetVectorComponent(), 1);
+}
+
+TEST(DataFiles, CellArraysColourCells)
+{
+  vtkSmartPointer<vtkPolyData> ball = sphere();
+  vtkNew<vtkDoubleArray> area;
+  area->SetName("Elevation"); // a cell array of the point array's name: cell: picks it
+  for (vtkIdType i = 0; i < ball->GetNumberOfCells(); ++i)
+  {
+    area->InsertNextValue(i);
+  }
+  ball->GetCellData()->AddArray(area);
+  const std::string path = write<vtkXMLPolyDataWriter>("cells.vtp", ball);
+  lablight::DataLook look;
+  look.scalars = lablight::parseScalars("cell:Elevation");
+  lablight::DataActors built = lablight::dataActors(path, lablight::readDataFile(path), look);
+  vtkMapper* mapper = built.actors[0]->GetMapper();
+  EXPECT_EQ(mapper->GetScalarMode(), VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
+  EXPECT_EQ(mapper->GetLookupTable()->GetRange()[1], 95);
+  look.scalars = lablight::parseScalars("Elevation");
+  built = lablight::dataActors(path, lablight::readDataFile(path), look);
+  mapper = built.actors[0]->GetMapper();
+  EXPECT_EQ(mapper->GetScalarMode(), VTK_SCALAR_MODE_USE_POINT_FIELD_DATA) << "point data first";
+  const labtest::Run run = render({ path, "--scalars", "cell:Elevation", "--colormap", "cool-warm" });
+  EXPECT_EQ(run.exitCode, 0) << run.err;
 }
