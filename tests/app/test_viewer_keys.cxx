@@ -4,6 +4,10 @@
 #include "LabTestSupport.h"
 #include "LabViewer.h"
 #include "vtkLabInteractorStyle.h"
+#include "vtkLabPolyDataMapper.h"
+
+#include <vtkActor.h>
+#include <vtkMapper.h>
 
 #include <vtkCamera.h>
 #include <vtkCommand.h>
@@ -33,7 +37,7 @@ protected:
     this->window = start.window;
     this->window->SetSize(320, 180);
     this->window->AddRenderer(this->renderer);
-    const lablight::Scene scene = lablight::loadScene(labtest::sourcePath("data/scenes/lab8.json"));
+    const lablight::Scene scene = lablight::loadScene(labtest::sourcePath(this->scenePath()));
     this->built = lablight::buildScene(scene, this->renderer, lablight::quietImport());
     this->viewer = std::make_unique<lablight::LabViewer>(this->renderer, this->built, scene.camera);
     ASSERT_EQ(this->viewer->shading(), ShadingModel::BlinnPhong) << "the scene's model, by default";
@@ -46,6 +50,8 @@ protected:
     this->interactor->Initialize();
     this->before = labtest::grab(this->window);
   }
+
+  virtual std::string scenePath() const { return "data/scenes/lab8.json"; }
 
   // What an X key press delivers: a key press, then a character.
   void press(const char* keySym, char code = 0)
@@ -66,6 +72,39 @@ protected:
   std::ostringstream messages;
   labtest::Image before;
 };
+}
+
+// The scientific demo: an isosurface coloured by radius, with its scalar bar.
+class ViewerDataKeys : public ViewerKeys
+{
+protected:
+  std::string scenePath() const override { return "data/scenes/wavelet.json"; }
+};
+
+TEST_F(ViewerDataKeys, CCyclesTheArraysKTheColormapsVTheScalarBar)
+{
+  ASSERT_EQ(this->built.data.size(), 1u);
+  EXPECT_EQ(this->viewer->scalars(), "point:radius");
+  EXPECT_NE(this->viewer->legend().find("colour: point:radius (viridis)"), std::string::npos) << this->viewer->legend();
+  this->press("c", 'c'); // after radius, the last of its arrays: no colouring
+  EXPECT_EQ(this->viewer->scalars(), "");
+  EXPECT_FALSE(this->viewer->scalarBar()) << "no array, no bar";
+  EXPECT_TRUE(this->changed());
+  this->press("c", 'c');
+  EXPECT_EQ(this->viewer->scalars(), "point:RTData");
+  this->press("C", 'C');
+  EXPECT_EQ(this->viewer->scalars(), "point:radius");
+  this->press("v", 'v');
+  EXPECT_TRUE(this->viewer->scalarBar());
+  this->before = labtest::grab(this->window);
+  this->press("k", 'k');
+  EXPECT_EQ(this->viewer->colormap(), lablight::Colormap::Inferno);
+  EXPECT_TRUE(this->changed());
+  vtkMapper* mapper = this->viewer->builtData().front().built.actors.front()->GetMapper();
+  EXPECT_EQ(std::string(mapper->GetArrayName()), "radius");
+  EXPECT_TRUE(vtkLabPolyDataMapper::SafeDownCast(mapper)) << "rebuilt under the lab shading";
+  this->press("v", 'v');
+  EXPECT_FALSE(this->viewer->scalarBar());
 }
 
 TEST_F(ViewerKeys, BSwitchesBlinnPhongAndPhong)

@@ -37,21 +37,9 @@ std::string arrayList(const std::vector<vtkSmartPointer<vtkDataSet>>& blocks)
 {
   std::vector<std::string> point;
   std::vector<std::string> cell;
-  const auto add = [](vtkFieldData* data, std::vector<std::string>& names)
+  for (const ScalarsChoice& choice : arrayChoices(blocks))
   {
-    for (int i = 0; i < data->GetNumberOfArrays(); ++i)
-    {
-      const char* name = data->GetArrayName(i);
-      if (data->GetArray(i) && name && std::find(names.begin(), names.end(), name) == names.end())
-      {
-        names.emplace_back(name);
-      }
-    }
-  };
-  for (vtkDataSet* block : blocks)
-  {
-    add(block->GetPointData(), point);
-    add(block->GetCellData(), cell);
+    (choice.association == ScalarsChoice::Association::Point ? point : cell).push_back(choice.name);
   }
   const auto join = [](const std::vector<std::string>& names)
   {
@@ -203,6 +191,36 @@ void applyMaterial(vtkProperty* property, const DataLook& look, bool coloured)
   property->SetPointSize(look.pointSize.value_or(property->GetPointSize()));
   property->SetLineWidth(look.lineWidth.value_or(property->GetLineWidth()));
 }
+}
+
+std::vector<ScalarsChoice> arrayChoices(const std::vector<vtkSmartPointer<vtkDataSet>>& blocks)
+{
+  std::vector<ScalarsChoice> choices;
+  const auto add = [&choices](vtkFieldData* data, ScalarsChoice::Association association)
+  {
+    for (int i = 0; i < data->GetNumberOfArrays(); ++i)
+    {
+      const char* name = data->GetArrayName(i);
+      const bool known = std::any_of(choices.begin(), choices.end(),
+        [&](const ScalarsChoice& c) { return name && c.association == association && c.name == name; });
+      if (data->GetArray(i) && name && !known)
+      {
+        ScalarsChoice choice;
+        choice.association = association;
+        choice.name = name;
+        choices.push_back(choice);
+      }
+    }
+  };
+  for (vtkDataSet* block : blocks)
+  {
+    add(block->GetPointData(), ScalarsChoice::Association::Point);
+  }
+  for (vtkDataSet* block : blocks)
+  {
+    add(block->GetCellData(), ScalarsChoice::Association::Cell);
+  }
+  return choices;
 }
 
 DataActors dataActors(

@@ -22,6 +22,9 @@ struct DataActors
   vtkSmartPointer<vtkScalarBarActor> scalarBar;  // when the look asks for one
 };
 
+/// Every named array of the blocks, as --scalars names them: "point:NAME", then "cell:NAME".
+std::vector<ScalarsChoice> arrayChoices(const std::vector<vtkSmartPointer<vtkDataSet>>& blocks);
+
 /// The data's default material: Kd 1 (or the mapped colour), Ks 0.5, Ns 32.
 constexpr double dataSpecular = 0.5;
 

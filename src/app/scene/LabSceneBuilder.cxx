@@ -55,7 +55,7 @@ public:
   }
 
   // A data file or another tool's scene: read for each object, as each has its own look.
-  void placeData(const ObjectSpec& object, vtkMatrix4x4* matrix, std::vector<vtkSmartPointer<vtkScalarBarActor>>& bars)
+  void placeData(const ObjectSpec& object, vtkMatrix4x4* matrix, std::vector<BuiltData>& data)
   {
     if (this->Report)
     {
@@ -68,12 +68,10 @@ public:
     }
     else
     {
-      DataActors data = dataActors(object.model, readDataFile(object.model), object.look);
-      actors = data.actors;
-      if (data.scalarBar)
-      {
-        bars.push_back(data.scalarBar);
-      }
+      BuiltData built{ object.model, object.look, readDataFile(object.model), {}, matrix };
+      built.built = dataActors(built.path, built.blocks, built.look);
+      actors = built.built.actors;
+      data.push_back(built);
       for (vtkActor* actor : actors)
       {
         this->Renderer->AddActor(actor);
@@ -292,7 +290,7 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
     vtkSmartPointer<vtkMatrix4x4> matrix = placement(object.position, object.rotation, object.scale);
     if (isDataFile(object.model) || isImportedScene(object.model))
     {
-      models.placeData(object, matrix, built.scalarBars);
+      models.placeData(object, matrix, built.data);
     }
     else
     {
@@ -340,12 +338,46 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
       renderer->AddActor(markerActor); // after the lab shading: markers stay unlit
     }
   }
-  for (vtkScalarBarActor* bar : built.scalarBars)
+  for (const BuiltData& data : built.data)
   {
-    renderer->AddActor2D(bar);
+    if (data.built.scalarBar)
+    {
+      renderer->AddActor2D(data.built.scalarBar);
+    }
   }
   placeCamera(scene.camera, renderer);
   return built;
+}
+
+void rebuildData(
+  BuiltData& data, const DataLook& look, vtkRenderer* renderer, ShadingModel model, bool maps, ColorSpace colorSpace)
+{
+  DataActors rebuilt = dataActors(data.path, data.blocks, look);
+  for (vtkActor* actor : data.built.actors)
+  {
+    renderer->RemoveActor(actor);
+  }
+  if (data.built.scalarBar)
+  {
+    renderer->RemoveActor2D(data.built.scalarBar);
+  }
+  for (vtkActor* actor : rebuilt.actors)
+  {
+    actor->SetUserMatrix(data.matrix);
+    renderer->AddActor(actor);
+    applyLabShading(actor, model);
+    if (auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
+    {
+      mapper->SetUseMaps(maps);
+      mapper->SetColorSpace(colorSpace);
+    }
+  }
+  if (rebuilt.scalarBar)
+  {
+    renderer->AddActor2D(rebuilt.scalarBar);
+  }
+  data.look = look;
+  data.built = rebuilt;
 }
 
 void placeCamera(const CameraSpec& spec, vtkRenderer* renderer)

@@ -3,6 +3,7 @@
 #ifndef LabSceneBuilder_h
 #define LabSceneBuilder_h
 
+#include "LabDataActors.h"
 #include "LabModels.h"
 #include "LabScene.h"
 #include "LabShadingModel.h"
@@ -13,12 +14,23 @@
 #include <vector>
 
 class vtkActor;
+class vtkDataSet;
 class vtkLight;
+class vtkMatrix4x4;
 class vtkRenderer;
-class vtkScalarBarActor;
 
 namespace lablight
 {
+/// A data file as built, and what its colouring is rebuilt from (the viewer's keys).
+struct BuiltData
+{
+  std::string path;
+  DataLook look;
+  std::vector<vtkSmartPointer<vtkDataSet>> blocks;
+  DataActors built;
+  vtkSmartPointer<vtkMatrix4x4> matrix;
+};
+
 struct BuiltScene
 {
   std::vector<LightParameters> specs;             // the lights as described
@@ -29,7 +41,7 @@ struct BuiltScene
   bool maps = true;                               // whether diffuse and specular maps apply
   bool shadows = false;                           // whether shadow maps are drawn
   ColorSpace colorSpace = ColorSpace::Linear;
-  std::vector<vtkSmartPointer<vtkScalarBarActor>> scalarBars; // those the data objects ask for
+  std::vector<BuiltData> data; // the data files' objects
 };
 
 /// How far the scene has loaded: models placed out of all to place.
@@ -40,6 +52,11 @@ using Progress = std::function<void(size_t placed, size_t total)>;
 /// one model share its geometry and materials.
 BuiltScene buildScene(
   const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress = {}, bool maps = true);
+
+/// Draws the data object with `look` instead, with the lab shading as given; throws Error
+/// (and leaves it as it was) when the look does not fit its data.
+void rebuildData(
+  BuiltData& data, const DataLook& look, vtkRenderer* renderer, ShadingModel model, bool maps, ColorSpace colorSpace);
 
 /// Points the camera as the scene says; the parts left out come from a reset to fit.
 void placeCamera(const CameraSpec& camera, vtkRenderer* renderer);

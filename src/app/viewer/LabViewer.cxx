@@ -1,6 +1,7 @@
 #include "LabViewer.h"
 
 #include "LabAttenuation.h"
+#include "LabError.h"
 #include "LabRender.h"
 #include "LabShading.h"
 #include "LabSnapshot.h"
@@ -243,6 +244,11 @@ std::string LabViewer::legend() const
       }
     }
   }
+  if (!this->Scene.data.empty())
+  {
+    const std::string by = this->scalars();
+    text << "\ncolour: " << (by.empty() ? std::string("none") : by + " (" + colormapName(this->colormap()) + ")");
+  }
   text << "\nH: keys";
   return text.str();
 }
@@ -258,6 +264,9 @@ const char* LabViewer::keyHelp()
          "arrows   move it in X and Z\n"
          "PgUp/Dn  move it in Y\n"
          "+ / -    its Ogre3D range row\n"
+         "C        colour data by the next array\n"
+         "K        the next colormap\n"
+         "V        scalar bar on / off\n"
          "R        reset the camera\n"
          "S        save a screenshot\n"
          "H        this help\n"
@@ -284,6 +293,94 @@ void LabViewer::toggleHelp()
 bool LabViewer::helpShown() const
 {
   return this->Help->GetVisibility();
+}
+
+void LabViewer::relook(const std::function<void(DataLook&)>& change)
+{
+  for (BuiltData& data : this->Scene.data)
+  {
+    DataLook look = data.look;
+    change(look);
+    try
+    {
+      rebuildData(data, look, this->Renderer, this->Model, this->Maps, this->Scene.colorSpace);
+    }
+    catch (const Error&) // an array another object has not: it keeps its colours
+    {
+    }
+  }
+  this->refresh();
+}
+
+void LabViewer::cycleScalars()
+{
+  if (this->Scene.data.empty())
+  {
+    return;
+  }
+  const std::vector<ScalarsChoice> choices = arrayChoices(this->Scene.data.front().blocks);
+  const std::string current = this->scalars();
+  size_t next = 0; // after none, the first
+  for (size_t i = 0; i < choices.size(); ++i)
+  {
+    if (describeScalars(choices[i]) == current)
+    {
+      next = i + 1;
+    }
+  }
+  const std::optional<ScalarsChoice> choice =
+    next < choices.size() ? std::optional<ScalarsChoice>(choices[next]) : std::nullopt;
+  this->relook(
+    [&choice](DataLook& look)
+    {
+      look.scalars = choice;
+      look.range.reset(); // the new array's own range
+      look.scalarBar = look.scalarBar.value_or(false) && choice;
+    });
+}
+
+void LabViewer::cycleColormap()
+{
+  const Colormap next = static_cast<Colormap>((static_cast<int>(this->colormap()) + 1) % 5);
+  this->relook([next](DataLook& look) { look.colormap = next; });
+}
+
+void LabViewer::toggleScalarBar()
+{
+  const bool on = !this->scalarBar();
+  this->relook([on](DataLook& look) { look.scalarBar = on && look.scalars; });
+}
+
+std::string LabViewer::scalars() const
+{
+  if (this->Scene.data.empty() || !this->Scene.data.front().look.scalars)
+  {
+    return {};
+  }
+  ScalarsChoice choice = *this->Scene.data.front().look.scalars;
+  if (choice.association == ScalarsChoice::Association::Any) // named as the cycle names it
+  {
+    for (const ScalarsChoice& known : arrayChoices(this->Scene.data.front().blocks))
+    {
+      if (known.name == choice.name)
+      {
+        choice.association = known.association;
+        break;
+      }
+    }
+  }
+  return describeScalars(choice);
+}
+
+Colormap LabViewer::colormap() const
+{
+  return this->Scene.data.empty() ? Colormap::Viridis
+                                  : this->Scene.data.front().look.colormap.value_or(Colormap::Viridis);
+}
+
+bool LabViewer::scalarBar() const
+{
+  return !this->Scene.data.empty() && this->Scene.data.front().look.scalarBar.value_or(false);
 }
 
 void LabViewer::refresh()

@@ -45,6 +45,17 @@ public:
   /// The row in use, or -1 for custom coefficients.
   int rangeRow(size_t index) const;
 
+  /// The data files' colouring: the next array of the first data object (after the last,
+  /// none), the next colormap, the scalar bar on or off; each for every data object.
+  void cycleScalars();
+  void cycleColormap();
+  void toggleScalarBar();
+  /// What colours the first data object ("point:RTData", or "" for none).
+  std::string scalars() const;
+  Colormap colormap() const;
+  bool scalarBar() const;
+  const std::vector<BuiltData>& builtData() const { return this->Scene.data; }
+
   /// Back to the scene's camera.
   void resetCamera();
   /// Writes lablight-N.png in the current folder (the first N not taken); returns its name.
@@ -60,6 +71,8 @@ public:
 
 private:
   void refresh(); // writes the legend again
+  // Every data object drawn with `change` applied to its look, where it fits its data.
+  void relook(const std::function<void(DataLook&)>& change);
 
   vtkRenderer* Renderer;
   BuiltScene Scene;

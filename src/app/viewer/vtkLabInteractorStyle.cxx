@@ -53,6 +53,18 @@ std::function<void()> vtkLabInteractorStyle::ActionFor(const std::string& key)
         viewer.colorSpace() == lablight::ColorSpace::SRGB ? lablight::ColorSpace::Linear : lablight::ColorSpace::SRGB);
     };
   }
+  if (key == "c")
+  {
+    return [&viewer] { viewer.cycleScalars(); };
+  }
+  if (key == "k")
+  {
+    return [&viewer] { viewer.cycleColormap(); };
+  }
+  if (key == "v")
+  {
+    return [&viewer] { viewer.toggleScalarBar(); };
+  }
   if (key == "d")
   {
     return [&viewer] { viewer.setShadows(!viewer.shadows()); };
