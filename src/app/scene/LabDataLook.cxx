@@ -5,18 +5,6 @@
 
 namespace lablight
 {
-namespace
-{
-template <class T>
-void replaceIfGiven(std::optional<T>& target, const std::optional<T>& given)
-{
-  if (given)
-  {
-    target = given;
-  }
-}
-}
-
 void overlayLook(DataLook& look, const DataLook& given)
 {
   replaceIfGiven(look.scalars, given.scalars);

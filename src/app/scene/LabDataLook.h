@@ -61,6 +61,16 @@ struct DataLook
   std::optional<std::string> isoArray;    // none given: the active point scalars, else the first point array
 };
 
+/// What overlays do, part by part: a part given replaces the target's.
+template <class T>
+void replaceIfGiven(std::optional<T>& target, const std::optional<T>& given)
+{
+  if (given)
+  {
+    target = given;
+  }
+}
+
 /// Replaces what `look` has by what `given` has.
 void overlayLook(DataLook& look, const DataLook& given);
 

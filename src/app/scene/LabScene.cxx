@@ -375,18 +375,6 @@ Scene loadScene(const std::string& path)
   return scene;
 }
 
-namespace
-{
-template <class T>
-void replaceIfGiven(std::optional<T>& target, const std::optional<T>& given)
-{
-  if (given)
-  {
-    target = given;
-  }
-}
-}
-
 Scene sceneFromFiles(const std::vector<std::string>& files)
 {
   Scene scene;
