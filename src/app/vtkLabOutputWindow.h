@@ -5,6 +5,9 @@
 
 #include <vtkOutputWindow.h>
 
+#include <string>
+#include <vector>
+
 class vtkLabOutputWindow : public vtkOutputWindow
 {
 public:
@@ -20,7 +23,18 @@ public:
   vtkSetMacro(Verbose, bool);
   vtkGetMacro(Verbose, bool);
 
+  /// Where errors go instead of stderr, one line each, while a file is read (null: stderr);
+  /// and where warnings go besides (readers report some failures as warnings).
+  void SetCapture(std::vector<std::string>* errors, std::vector<std::string>* warnings)
+  {
+    this->Capture = errors;
+    this->CaptureWarnings = warnings;
+  }
+
   void DisplayText(const char* text) override;
+
+  /// VTK's message as one line: "vtkClass: what" (or its first line of text).
+  static std::string OneLine(const std::string& text);
 
 protected:
   vtkLabOutputWindow() = default;
@@ -31,6 +45,8 @@ private:
   void operator=(const vtkLabOutputWindow&) = delete;
 
   bool Verbose = false;
+  std::vector<std::string>* Capture = nullptr;
+  std::vector<std::string>* CaptureWarnings = nullptr;
 };
 
 #endif

@@ -5,8 +5,10 @@
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
 #include <vtkNew.h>
+#include <vtkRenderPass.h>
 #include <vtkRenderPassCollection.h>
 #include <vtkRenderStepsPass.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSequencePass.h>
 #include <vtkShadowMapBakerPass.h>
@@ -95,12 +97,18 @@ bool applyLabShading(vtkActor* actor, ShadingModel model)
 
 void setShadows(vtkRenderer* renderer, bool on, int resolution)
 {
-  auto* renderSteps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
+  // The shadow passes' maps must be released before the passes go (VTK's baker leaks them
+  // otherwise); a renderer never drawn has none.
+  if (vtkRenderPass* pass = renderer->GetPass(); pass && renderer->GetRenderWindow())
+  {
+    pass->ReleaseGraphicsResources(renderer->GetRenderWindow());
+  }
   if (!on)
   {
     renderer->SetPass(nullptr);
     return;
   }
+  auto* renderSteps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
   if (!renderSteps)
   {
     vtkNew<vtkRenderStepsPass> steps;

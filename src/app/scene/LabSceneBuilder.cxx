@@ -1,5 +1,7 @@
 #include "LabSceneBuilder.h"
 
+#include "LabDataActors.h"
+#include "LabDataFiles.h"
 #include "LabLights.h"
 #include "LabShading.h"
 #include "vtkLabPolyDataMapper.h"
@@ -12,6 +14,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTransform.h>
 
@@ -49,6 +52,35 @@ public:
     , Report(progress)
     , Total(total)
   {
+  }
+
+  // A data file or another tool's scene: read for each object, as each has its own look.
+  void placeData(const ObjectSpec& object, vtkMatrix4x4* matrix, std::vector<BuiltData>& data)
+  {
+    if (this->Report)
+    {
+      this->Report(this->Placed++, this->Total);
+    }
+    std::vector<vtkSmartPointer<vtkActor>> actors;
+    if (isImportedScene(object.model))
+    {
+      actors = importScene(object.model, this->Renderer);
+    }
+    else
+    {
+      BuiltData built{ object.model, object.look, readDataFile(object.model), {}, matrix };
+      built.built = dataActors(built.path, built.blocks, built.look);
+      actors = built.built.actors;
+      data.push_back(built);
+      for (vtkActor* actor : actors)
+      {
+        this->Renderer->AddActor(actor);
+      }
+    }
+    for (vtkActor* actor : actors)
+    {
+      actor->SetUserMatrix(matrix);
+    }
   }
 
   void place(const std::string& path, vtkMatrix4x4* matrix)
@@ -229,12 +261,16 @@ vtkSmartPointer<vtkActor> marker(const LightParameters& light, double radius)
 
 std::vector<LightParameters> defaultLightRig()
 {
+  // A white matte surface facing the key light gets 0.65 (0.1 + 1) from it and 0.25 (0.05 +
+  // 0.62) from the fill, 0.88 in all: bright without clipping, as the lab's a + N.L would at 1.
   LightParameters key;
   key.direction = { 0.35, -0.45, -1 };
+  key.colour = { 0.65, 0.65, 0.65 };
+  key.ambient = 0.1;
   key.followCamera = true;
   LightParameters fill = key; // softer, from the right, so that the key light's shadow side shows
   fill.direction = { -0.6, -0.1, -1 };
-  fill.colour = { 0.45, 0.45, 0.5 };
+  fill.colour = { 0.25, 0.25, 0.28 };
   fill.ambient = 0.05;
   fill.specular = 0.1;
   return { key, fill };
@@ -248,9 +284,18 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
     total += static_cast<size_t>(spec.count);
   }
   Models models(renderer, log, progress, total);
+  BuiltScene built;
   for (const ObjectSpec& object : scene.objects)
   {
-    models.place(object.model, placement(object.position, object.rotation, object.scale));
+    vtkSmartPointer<vtkMatrix4x4> matrix = placement(object.position, object.rotation, object.scale);
+    if (isDataFile(object.model) || isImportedScene(object.model))
+    {
+      models.placeData(object, matrix, built.data);
+    }
+    else
+    {
+      models.place(object.model, matrix);
+    }
   }
   for (const ScatterSpec& spec : scene.scatters)
   {
@@ -264,7 +309,6 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
   {
     progress(total, total);
   }
-  BuiltScene built;
   built.size = sceneDiagonal(renderer);
   built.specs = scene.lights ? *scene.lights : defaultLightRig();
   for (const LightParameters& spec : built.specs)
@@ -294,8 +338,46 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
       renderer->AddActor(markerActor); // after the lab shading: markers stay unlit
     }
   }
+  for (const BuiltData& data : built.data)
+  {
+    if (data.built.scalarBar)
+    {
+      renderer->AddActor2D(data.built.scalarBar);
+    }
+  }
   placeCamera(scene.camera, renderer);
   return built;
+}
+
+void rebuildData(
+  BuiltData& data, const DataLook& look, vtkRenderer* renderer, ShadingModel model, bool maps, ColorSpace colorSpace)
+{
+  DataActors rebuilt = dataActors(data.path, data.blocks, look);
+  for (vtkActor* actor : data.built.actors)
+  {
+    renderer->RemoveActor(actor);
+  }
+  if (data.built.scalarBar)
+  {
+    renderer->RemoveActor2D(data.built.scalarBar);
+  }
+  for (vtkActor* actor : rebuilt.actors)
+  {
+    actor->SetUserMatrix(data.matrix);
+    renderer->AddActor(actor);
+    applyLabShading(actor, model);
+    if (auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
+    {
+      mapper->SetUseMaps(maps);
+      mapper->SetColorSpace(colorSpace);
+    }
+  }
+  if (rebuilt.scalarBar)
+  {
+    renderer->AddActor2D(rebuilt.scalarBar);
+  }
+  data.look = look;
+  data.built = rebuilt;
 }
 
 void placeCamera(const CameraSpec& spec, vtkRenderer* renderer)
