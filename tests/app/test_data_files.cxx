@@ -372,7 +372,7 @@ TEST(DataFiles, SceneDataObjectsHaveTheLookKeys)
   const std::string scene = folder() + "/data-scene.json";
   writeText(scene, R"({"objects": [{"data": "scene-wavelet.vti", "position": [1, 0, 0], "scalars": "RTData",
     "colormap": "cool-warm", "range": [40, 260], "scalar_bar": true, "iso": [150],
-    "representation": "surface-with-edges", "material": {"Ks": [0.2, 0.2, 0.2], "Ns": 64}}]})");
+    "representation": "surface-with-edges", "material": {"Ks": [0.2, 0.2, 0.2], "Ns": 64, "emission": [0.1, 0, 0]}}]})");
   const labtest::Run run = render({ scene });
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_GT(labtest::luminanceDeviation(labtest::readPng(folder() + "/data.png")), 5.0);
@@ -438,7 +438,8 @@ TEST(DataFiles, TheLookSetsTheMaterialRepresentationAndColourMapping)
   look.pointSize = 4;
   look.lineWidth = 3;
   look.opacity = 0.5;
-  look.material = lablight::MaterialSpec{ lablight::Vec3{ 0.2, 0.4, 0.6 }, lablight::Vec3{ 0.1, 0.2, 0.3 }, 200.0 };
+  look.material = lablight::MaterialSpec{ lablight::Vec3{ 0.2, 0.4, 0.6 }, lablight::Vec3{ 0.1, 0.2, 0.3 }, 200.0,
+    lablight::Vec3{ 0.05, 0.1, 0.15 } };
   lablight::DataActors built = lablight::dataActors(path, lablight::readDataFile(path), look);
   ASSERT_EQ(built.actors.size(), 1u);
   vtkProperty* property = built.actors[0]->GetProperty();
@@ -451,6 +452,9 @@ TEST(DataFiles, TheLookSetsTheMaterialRepresentationAndColourMapping)
   EXPECT_EQ(property->GetSpecular(), 1);
   EXPECT_EQ(property->GetSpecularColor()[1], 0.2);
   EXPECT_EQ(vtkLabShading::GetShininess(property), 200) << "Ns above VTK's 128";
+  double ke[3];
+  vtkLabShading::GetEmission(property, ke);
+  EXPECT_EQ(ke[2], 0.15) << "the material's emission, Ke";
   EXPECT_FALSE(built.actors[0]->GetMapper()->GetScalarVisibility());
   EXPECT_FALSE(built.scalarBar);
 

@@ -172,7 +172,7 @@ double parseNumber(const std::string& option, const std::string& text, ValueRang
   return (*number)[0];
 }
 
-// Kd=R,G,B:Ks=R,G,B:Ns=N, each part optional, in any order.
+// Kd=R,G,B:Ks=R,G,B:Ns=N:Ke=R,G,B, each part optional, in any order.
 MaterialSpec parseMaterial(const std::string& text)
 {
   MaterialSpec material;
@@ -182,10 +182,10 @@ MaterialSpec parseMaterial(const std::string& text)
     const size_t equals = part.find('=');
     const std::string key = part.substr(0, equals);
     const std::string value = equals == std::string::npos ? "" : part.substr(equals + 1);
-    if (key == "Kd" || key == "Ks")
+    if (key == "Kd" || key == "Ks" || key == "Ke")
     {
       const Vec3 colour = parseVec3("--material " + key, value, range::unitColour);
-      (key == "Kd" ? material.kd : material.ks) = colour;
+      (key == "Kd" ? material.kd : key == "Ks" ? material.ks : material.emission) = colour;
     }
     else if (key == "Ns")
     {
@@ -193,7 +193,7 @@ MaterialSpec parseMaterial(const std::string& text)
     }
     else
     {
-      usageError("--material: expected Kd=R,G,B, Ks=R,G,B or Ns=N parts joined by ':', got '" + part + "'");
+      usageError("--material: expected Kd=R,G,B, Ks=R,G,B, Ns=N or Ke=R,G,B parts joined by ':', got '" + part + "'");
     }
   }
   return material;
@@ -448,7 +448,8 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--point-size", texts.pointSize, "points' size in pixels");
   app.add_option("--line-width", texts.lineWidth, "lines' width in pixels");
   app.add_option("--opacity", texts.opacity, "data files' opacity, 0 to 1");
-  app.add_option("--material", texts.material, "data files' material: Kd=R,G,B:Ks=R,G,B:Ns=N, each part optional");
+  app.add_option(
+    "--material", texts.material, "data files' material: Kd=R,G,B:Ks=R,G,B:Ns=N:Ke=R,G,B, each part optional");
   app.add_option("--iso", texts.iso, "draw isosurfaces of a point array at V1,V2,... instead of the outer surface");
   app.add_option("--iso-array", texts.isoArray, "the point array --iso contours (default: the active scalars)");
   app.add_option("--camera-position", texts.cameraPosition, "camera position X,Y,Z");

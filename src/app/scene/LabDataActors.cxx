@@ -171,6 +171,8 @@ void applyMaterial(vtkProperty* property, const DataLook& look, bool coloured)
   property->SetSpecular(1);
   property->SetSpecularColor(ks.data());
   vtkLabShading::SetShininess(property, material.ns.value_or(32));
+  const Vec3 ke = material.emission.value_or(Vec3{ 0, 0, 0 });
+  vtkLabShading::SetEmission(property, ke.data());
   property->SetOpacity(look.opacity.value_or(1));
   switch (look.representation.value_or(Representation::Surface))
   {

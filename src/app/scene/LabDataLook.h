@@ -37,12 +37,13 @@ enum class Representation
   SurfaceWithEdges,
 };
 
-/// --material Kd=R,G,B:Ks=R,G,B:Ns=N; what it leaves out keeps the data's default.
+/// --material Kd=R,G,B:Ks=R,G,B:Ns=N:Ke=R,G,B; what it leaves out keeps the data's default.
 struct MaterialSpec
 {
   std::optional<Vec3> kd;
   std::optional<Vec3> ks;
   std::optional<double> ns;
+  std::optional<Vec3> emission; // Ke, added after the lights (no emission by default)
 };
 
 struct DataLook

@@ -111,7 +111,7 @@ Vec3 readScale(const Checked& node)
 
 MaterialSpec readMaterial(const Checked& node)
 {
-  node.onlyKeys({ "Kd", "Ks", "Ns" });
+  node.onlyKeys({ "Kd", "Ks", "Ns", "emission" });
   MaterialSpec material;
   if (node.has("Kd"))
   {
@@ -124,6 +124,10 @@ MaterialSpec readMaterial(const Checked& node)
   if (node.has("Ns"))
   {
     material.ns = node.at("Ns").number(range::shininess);
+  }
+  if (node.has("emission"))
+  {
+    material.emission = node.at("emission").vec3(range::unitColour);
   }
   return material;
 }
