@@ -36,7 +36,10 @@ if(LABLIGHT_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
     OUTPUT_VARIABLE lablight_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
   get_filename_component(LABLIGHT_LIBASAN ${lablight_libasan} REALPATH)
-  set(LABLIGHT_ASAN_OPTIONS verify_asan_link_order=0:abort_on_error=1:detect_leaks=1:check_initialization_order=1)
+  # allocator_may_return_null: a file's huge declared size must meet std::bad_alloc, as it
+  # does without ASan, not ASan's own abort (the readers' tests check that it is caught).
+  set(LABLIGHT_ASAN_OPTIONS
+    verify_asan_link_order=0:abort_on_error=1:detect_leaks=1:check_initialization_order=1:allocator_may_return_null=1)
   # eglTerminate unloads Mesa's swrast_dri.so, whose globals held some of its blocks: LSan then
   # reports them, named after whatever is mapped there now. Preloaded, it stays (and is named).
   find_file(LABLIGHT_SWRAST_DRI swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri NO_DEFAULT_PATH)

@@ -4,6 +4,7 @@ vtk_module_add_module(LabLight::Import
     vtkLabOBJImporter.cxx
     private/LabActorMaker.cxx
     private/LabHeightMap.cxx
+    private/LabTangents.cxx
     private/LabMapCache.cxx
     private/LabMappedFile.cxx
     private/LabMtl.cxx

@@ -9,18 +9,17 @@
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkLabOBJImporter.h>
 #include <vtkLight.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataTangents.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTexture.h>
-#include <vtkTriangleFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -243,15 +242,14 @@ TEST(BeyondTheLab, NormalMapTiltsTheNormal)
       [&](vtkRenderer* r)
       {
         r->AddLight(lablight::makeLight(light));
-        vtkNew<vtkTriangleFilter> triangles; // vtkPolyDataTangents takes triangles
-        triangles->SetInputData(labtest::featureQuad());
-        triangles->Update();
-        vtkPolyData* quad = triangles->GetOutput();
-        vtkNew<vtkPolyDataTangents> tangents;
-        tangents->SetInputData(quad);
-        tangents->ComputeCellTangentsOff();
-        tangents->Update();
-        quad->GetPointData()->SetTangents(tangents->GetOutput()->GetPointData()->GetTangents());
+        auto quad = labtest::featureQuad();
+        vtkNew<vtkFloatArray> tangents; // u increases along x on the feature quad
+        tangents->SetNumberOfComponents(3);
+        for (vtkIdType i = 0; i < quad->GetNumberOfPoints(); ++i)
+        {
+          tangents->InsertNextTuple3(1, 0, 0);
+        }
+        quad->GetPointData()->SetTangents(tangents);
         auto actor = labtest::featureActor(quad, material.base);
         actor->GetProperty()->SetTexture("normalTex", labtest::makeCheckerTexture(map));
         r->AddActor(actor);

@@ -1,9 +1,11 @@
 #include "LabActorMaker.h"
 
 #include "LabHeightMap.h"
+#include "LabTangents.h"
 
 #include <vtkActor.h>
 #include <vtkDataArray.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationDoubleKey.h>
@@ -13,7 +15,6 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataTangents.h>
 #include <vtkProperty.h>
 #include <vtkTexture.h>
 
@@ -152,17 +153,7 @@ bool ActorMaker::readyForNormalMap(
   }
   if (!mesh->GetPointData()->GetTangents()) // once per mesh, which all its copies share
   {
-    // Of the triangles alone (the filter takes nothing else), on the mesh's own points.
-    vtkNew<vtkPolyData> triangles;
-    triangles->SetPoints(mesh->GetPoints());
-    triangles->SetPolys(mesh->GetPolys());
-    triangles->GetPointData()->SetNormals(mesh->GetPointData()->GetNormals());
-    triangles->GetPointData()->SetTCoords(tcoords);
-    vtkNew<vtkPolyDataTangents> tangents;
-    tangents->SetInputData(triangles);
-    tangents->ComputeCellTangentsOff();
-    tangents->Update();
-    mesh->GetPointData()->SetTangents(tangents->GetOutput()->GetPointData()->GetTangents());
+    mesh->GetPointData()->SetTangents(pointTangents(mesh));
   }
   return true;
 }
