@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # lablight --batch over 100 small scenes (one crate each, seen from 100 angles, 160x90 on
-# EGL): wall time with -j 1 and -j 2, and one case's time split into process start
-# (--version), context and an empty frame (a scene with no objects), and the rest (import,
-# shader compile, render), each the median of 10 runs.
+# EGL): wall time with -j 1 and -j 2, in batch workers and with a process per case, and one
+# case's time in its own process split into process start (--version), context and an
+# empty frame (a scene with no objects), and the rest (import, shader compile, render),
+# each the median of 10 runs.
 # Usage: bench/batch.sh [build-dir] [work-dir]
 set -euo pipefail
 build=$(realpath "${1:-build}") work=${2:-$build/bench/batch}
@@ -31,7 +32,9 @@ median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 minus() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f\n", a - b }'; }
 seconds() { local start; start=$(date +%s.%N); "$@" >/dev/null 2>&1 || true; minus "$(date +%s.%N)" "$start"; }
 for jobs in 1 2; do
-  echo "-j $jobs: $(seconds "$lablight" --batch "$work/manifest.json" --report "$work/report-j$jobs" -j $jobs) s for 100 cases"
+  workers=$(seconds "$lablight" --batch "$work/manifest.json" --report "$work/report-j$jobs" -j $jobs)
+  each=$(seconds "$lablight" --batch "$work/manifest.json" --report "$work/report-each-j$jobs" -j $jobs --process-per-case)
+  echo "-j $jobs: workers $workers s, a process per case $each s for 100 cases"
 done
 start=$(for i in $(seq 10); do seconds "$lablight" --version; done | median)
 empty=$(for i in $(seq 10); do seconds "$lablight" "$work/empty.json" --backend egl --resolution 160,90 --output "$work/empty.png"; done | median)

@@ -1,16 +1,19 @@
 # The application's layers, apart from main(), so that tests can reach them:
 # cli/ (the command line), scene/ (scene files and building them in VTK), output/ (PNG
-# files and baselines), viewer/ (the window and its keys), batch/ (--batch: manifests, one
-# process a case, the reports).
+# files and baselines), viewer/ (the window and its keys), batch/ (--batch: manifests, the
+# processes cases run in, the reports).
 add_library(LabLightApp STATIC
   LabValueRanges.cxx
   batch/LabBatch.cxx
   batch/LabBatchRun.cxx
+  batch/LabBatchWorker.cxx
   batch/LabChildProcess.cxx
   batch/LabHtmlReport.cxx
   batch/LabJsonReport.cxx
   batch/LabJunitReport.cxx
   batch/LabManifest.cxx
+  batch/LabWindowCache.cxx
+  batch/LabWorkerProcess.cxx
   cli/LabLightOption.cxx
   cli/LabNumbers.cxx
   cli/LabOptions.cxx
@@ -26,8 +29,10 @@ add_library(LabLightApp STATIC
   scene/LabDataFiles.cxx
   scene/LabDataLook.cxx
   scene/LabFileChecks.cxx
+  scene/LabImportedLights.cxx
   scene/LabJsonFile.cxx
   scene/LabModels.cxx
+  scene/LabPbrMaterial.cxx
   scene/LabScene.cxx
   scene/LabSceneBuilder.cxx
   viewer/LabViewer.cxx

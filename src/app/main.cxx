@@ -2,6 +2,7 @@
 #include "LabAntiAliasing.h"
 #include "LabBackend.h"
 #include "LabBatch.h"
+#include "LabBatchWorker.h"
 #include "LabError.h"
 #include "LabExitCode.h"
 #include "LabImageFile.h"
@@ -12,6 +13,7 @@
 #include "LabSceneBuilder.h"
 #include "LabSnapshot.h"
 #include "LabViewer.h"
+#include "LabWindowCache.h"
 #include "vtkLabInteractorStyle.h"
 #include "vtkLabOutputWindow.h"
 
@@ -58,14 +60,7 @@ Scene sceneOf(const Options& options)
   {
     overlayLook(object.look, options.look);
   }
-  if (options.shadows)
-  {
-    scene.lights = scene.lights.value_or(defaultLightRig());
-    for (LightParameters& light : *scene.lights)
-    {
-      light.shadows = !light.isPoint(); // VTK's shadow maps are for directional and spot lights
-    }
-  }
+  scene.shadowsForAll = options.shadows;
   return scene;
 }
 
@@ -179,8 +174,11 @@ int compareFile(const Options& options)
 }
 }
 
-// lablight itself; every error is thrown as Error and printed by main.
-int run(int argc, char** argv)
+int serveBatch(const Options& options, char** argv);
+
+// lablight itself; every error is thrown as Error and printed by main. A batch worker
+// passes the windows it keeps between cases.
+int run(int argc, char** argv, WindowCache* windows = nullptr)
 {
   Options options;
   if (auto stop = parseOptions(argc, argv, options))
@@ -198,7 +196,11 @@ int run(int argc, char** argv)
     const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
     return runBatch(options.batch,
       { self.empty() ? argv[0] : self, options.report, options.jobs, options.updateBaselines,
-        backendName(options.backend), options.quiet });
+        backendName(options.backend), options.quiet, options.processPerCase });
+  }
+  if (options.batchWorker && !windows)
+  {
+    return serveBatch(options, argv);
   }
   const bool onScreen = options.output.empty() && options.reference.empty();
   if (onScreen && !(options.backend == Backend::Auto || options.backend == Backend::X))
@@ -212,7 +214,13 @@ int run(int argc, char** argv)
   }
   const Scene scene = sceneOf(options);
 
-  RenderWindowStart start = startRenderWindow(options.backend, onScreen);
+  const AntiAliasing antiAliasing = scene.antiAliasing.value_or(AntiAliasing::FXAA);
+  RenderWindowStart start =
+    windows ? windows->acquire(options.backend, antiAliasing) : startRenderWindow(options.backend, onScreen);
+  if (start.needsOSMesaPreload && windows)
+  {
+    throw Error(exitcode::backendFailure, "osmesa: a case of another backend's batch worker");
+  }
   if (start.needsOSMesaPreload)
   {
     const std::string why = restartWithOSMesa(argv); // returns only on failure
@@ -234,7 +242,7 @@ int run(int argc, char** argv)
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.05, 0.05, 0.08);
   window->AddRenderer(renderer);
-  setAntiAliasing(window, scene.antiAliasing.value_or(AntiAliasing::FXAA));
+  setAntiAliasing(window, antiAliasing);
   BuiltScene built =
     buildScene(scene, renderer, { !options.quiet, options.verbose, options.maxTexturePixels, options.textureRoot },
       loadProgress(options.quiet), !options.noMaps);
@@ -257,6 +265,40 @@ int run(int argc, char** argv)
   window->Render();
   interactor->Start();
   return exitcode::done;
+}
+
+// lablight --batch-worker --backend B: the cases of a batch, one after another, in the
+// backend's windows; OSMesa is preloaded before the first case is read.
+int serveBatch(const Options& options, char** argv)
+{
+  WindowCache windows;
+  if (windows.acquire(options.backend, AntiAliasing::FXAA).needsOSMesaPreload)
+  {
+    const std::string why = restartWithOSMesa(argv); // returns only on failure
+    throw Error(exitcode::backendFailure, std::string("osmesa: ") + why);
+  }
+  return serveCases(
+    [&](const std::vector<std::string>& arguments)
+    {
+      std::vector<char*> words{ argv[0] };
+      for (const std::string& word : arguments)
+      {
+        words.push_back(const_cast<char*>(word.c_str()));
+      }
+      words.push_back(nullptr);
+      int code = exitcode::done;
+      try
+      {
+        code = run(static_cast<int>(words.size() - 1), words.data(), &windows);
+      }
+      catch (const Error& e)
+      {
+        std::cerr << "lablight: " << e.what() << "\n";
+        code = e.code;
+      }
+      windows.clear();
+      return code;
+    });
 }
 
 int main(int argc, char** argv)

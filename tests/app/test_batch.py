@@ -2,7 +2,8 @@
 """lablight --batch over a manifest with passing, failing, erring (a bad model), timing-out,
 resized and new cases: the statuses and exit codes, report.json, the JUnit file's required
 elements (Ant's JUnit.xsd), the HTML page parsed (every image it names exists, failures
-first), --update-baselines, and bad manifests (one line, exit 1).
+first), --update-baselines, bad manifests (one line, exit 1), and batch workers rendering
+exactly what a process per case does.
 
     test_batch.py LABLIGHT SOURCE_DIR OUT_DIR
 """
@@ -142,6 +143,34 @@ class Batch(unittest.TestCase):
         self.assertTrue((self.folder / "fresh/new.png").is_file(), "its folder made too")
         again = lablight("--batch", str(manifest), "--report", str(self.folder / "new-report"))
         self.assertEqual(again.returncode, 0, again.stdout)
+
+    def test_workers_render_what_a_process_per_case_renders(self):
+        # Cases that leave the most behind (shadow-map passes, maps, sRGB, data files), each
+        # followed by a plain one; other sizes, multisampling, and a second backend.
+        scenes = SOURCE / "data/scenes"
+        cases = []
+        for scene in ("lab-spot-shadows", "lab-diffuse-maps", "lab-srgb", "wavelet", "lab-flat"):
+            cases += [{"name": scene, "scene": str(scenes / f"{scene}.json"), "options": SMALL},
+                      {"name": f"flat-after-{scene}", "scene": FLAT, "options": SMALL}]
+        cases += [{"name": "larger", "scene": FLAT, "options": ["--resolution", "200,120"]},
+                  {"name": "msaa", "scene": FLAT, "options": SMALL + ["--anti-aliasing", "msaa"]},
+                  {"name": "osmesa", "scene": FLAT, "options": SMALL, "backend": "osmesa"},
+                  {"name": "egl-again", "scene": FLAT, "options": ["--resolution", "120,200"]}]
+        for case in cases:
+            case["baseline"] = f"{case['name']}.png"
+        renders = {}
+        for mode in ("--process-per-case", "-j1"):
+            folder = self.folder / f"workers{mode}"
+            shutil.rmtree(folder, ignore_errors=True)
+            folder.mkdir()
+            (folder / "cases.json").write_text(json.dumps({"version": 1, "cases": cases}))
+            run = lablight("--batch", str(folder / "cases.json"), "--report", str(folder / "report"),
+                           "--update-baselines", mode)
+            self.assertEqual(run.returncode, 0, run.stdout)
+            renders[mode] = {case["name"]: (folder / case["baseline"]).read_bytes() for case in cases}
+        for case in cases:
+            same = renders["-j1"][case["name"]] == renders["--process-per-case"][case["name"]]
+            self.assertTrue(same, f"{case['name']}: the worker's render differs")
 
     def test_bad_manifests_are_one_line_and_exit_one(self):
         bad = self.folder / "bad.json"

@@ -1,6 +1,8 @@
 // The batch runner on a stand-in for lablight (a shell script that matches, mismatches,
-// crashes, hangs or sleeps as its input's name says): statuses, scores, the timeout that
-// kills a case's whole process group, and -j running cases at once.
+// crashes, hangs or sleeps as its input's name says, run as a process per case or as a
+// batch worker that reads case after case): statuses, scores, the timeout that kills a
+// case's whole process group, -j running cases at once, and workers replaced only when a
+// case ends them.
 #include "LabBatchRun.h"
 #include "LabTestSupport.h"
 
@@ -14,7 +16,13 @@ namespace fs = std::filesystem;
 
 namespace
 {
-class BatchRun : public testing::Test
+// The case's field of a worker's request line (paths and names hold no quotes here).
+std::string field(const std::string& pattern)
+{
+  return "$(printf '%s' \"$line\" | sed 's/" + pattern + "/\\1/')";
+}
+
+class BatchStandIn : public testing::Test
 {
 protected:
   void SetUp() override
@@ -25,6 +33,7 @@ protected:
     this->Settings.program = (this->Folder / "stand-in.sh").string();
     std::ofstream(this->Settings.program)
       << "#!/bin/sh\n"
+      << "one() {\n"
       << "case \"$1\" in\n"
       << "  *crash*) kill -SEGV $$ ;;\n"
       << "  *hang*) sleep 60 & echo $! > " << (this->Folder / "sleep.pid") << "; wait ;;\n"
@@ -34,11 +43,37 @@ protected:
       << "  *bad*) echo 'lablight: warning: first' >&2\n"
       << "    echo 'lablight: bad.obj: line 1: not an OBJ' >&2; exit 1 ;;\n"
       << "esac\n"
-      << "echo 'reference error 0 (threshold 0.001): match'\n";
+      << "echo 'reference error 0 (threshold 0.001): match'\n"
+      << "}\n"
+      << "if [ \"$1\" = --batch-worker ]; then\n"
+      << "  echo \"$3\" >> " << (this->Folder / "workers.txt") << "\n"
+      << "  echo 'printed before the first case'\n"
+      << "  while read -r line; do\n"
+      << "    input=" << field(R"p(^{"arguments":\["\([^"]*\)".*)p") << "\n"
+      << "    out=" << field(R"p(.*"stdout":"\([^"]*\)".*)p") << "\n"
+      << "    err=" << field(R"p(.*"stderr":"\([^"]*\)".*)p") << "\n"
+      << "    (one \"$input\") > \"$out\" 2> \"$err\"\n"
+      << "    echo \"exit $?\"\n"
+      << "  done\n"
+      << "  exit 0\n"
+      << "fi\n"
+      << "one \"$1\"\n";
     fs::permissions(this->Settings.program, fs::perms::owner_all);
     std::ofstream(this->Folder / "b.png") << "a baseline";
     this->Settings.reportDir = (this->Folder / "report").string();
     this->Settings.quiet = true;
+  }
+
+  // The backends of the workers started, in order.
+  std::vector<std::string> workers() const
+  {
+    std::ifstream in(this->Folder / "workers.txt");
+    std::vector<std::string> backends;
+    for (std::string line; std::getline(in, line);)
+    {
+      backends.push_back(line);
+    }
+    return backends;
   }
 
   lablight::BatchCase item(const std::string& name, double timeout = 30)
@@ -62,9 +97,24 @@ protected:
   lablight::BatchSettings Settings;
   std::vector<lablight::CaseResult> Results;
 };
+
+// Every test, with a process per case and with workers.
+class BatchRun
+  : public BatchStandIn
+  , public testing::WithParamInterface<bool>
+{
+protected:
+  void SetUp() override
+  {
+    BatchStandIn::SetUp();
+    this->Settings.processPerCase = GetParam();
+  }
+};
+
+using BatchWorkers = BatchStandIn;
 }
 
-TEST_F(BatchRun, EachOutcomeHasItsStatusScoreAndLine)
+TEST_P(BatchRun, EachOutcomeHasItsStatusScoreAndLine)
 {
   seconds({ "m.json", { item("pass"), item("fail"), item("bad"), item("crash") } });
   ASSERT_EQ(this->Results.size(), 4u);
@@ -84,7 +134,7 @@ TEST_F(BatchRun, EachOutcomeHasItsStatusScoreAndLine)
   EXPECT_FALSE(lablight::passed(this->Results[3]));
 }
 
-TEST_F(BatchRun, ACaseThatHangsIsKilledWithEverythingItStarted)
+TEST_P(BatchRun, ACaseThatHangsIsKilledWithEverythingItStarted)
 {
   // 2 s: time for the stand-in to start its sleeper and write its pid on a loaded machine
   // (under the sanitizers 0.3 s was sometimes not), far below the sleeper's 60.
@@ -103,7 +153,7 @@ TEST_F(BatchRun, ACaseThatHangsIsKilledWithEverythingItStarted)
   EXPECT_TRUE(stat.empty() || stat.find(") Z ") != std::string::npos) << "the case's own child lives on: " << stat;
 }
 
-TEST_F(BatchRun, JobsRunCasesAtOnce)
+TEST_P(BatchRun, JobsRunCasesAtOnce)
 {
   const lablight::Manifest manifest{ "m.json", { item("slow-1"), item("slow-2") } };
   EXPECT_GE(seconds(manifest), 2.0) << "one at a time";
@@ -111,3 +161,32 @@ TEST_F(BatchRun, JobsRunCasesAtOnce)
   EXPECT_LT(seconds(manifest), 1.9) << "both at once";
   EXPECT_EQ(this->Results[1].status, "pass");
 }
+
+TEST_F(BatchWorkers, AWorkerRendersCaseAfterCaseUntilOneEndsIt)
+{
+  seconds({ "m.json", { item("pass-1"), item("fail"), item("bad"), item("crash"), item("pass-2") } });
+  ASSERT_EQ(this->Results.size(), 5u);
+  EXPECT_EQ(this->Results[1].error, "b.png: the render differs") << "each case's own stderr";
+  EXPECT_EQ(this->Results[2].error, "bad.obj: line 1: not an OBJ");
+  EXPECT_EQ(this->Results[3].status, "crash");
+  EXPECT_EQ(this->Results[4].status, "pass") << "a new worker for the case after a crash";
+  EXPECT_EQ(workers(), (std::vector<std::string>{ "auto", "auto" }));
+}
+
+TEST_F(BatchWorkers, EachBackendHasItsWorker)
+{
+  lablight::BatchCase osmesa = item("pass-2");
+  osmesa.backend = "osmesa";
+  lablight::BatchCase optioned = item("pass-3");
+  optioned.options = { "--backend", "x" }; // the case's own option is the last word
+  seconds({ "m.json", { item("pass-1"), osmesa, optioned, item("pass-4") } });
+  for (const lablight::CaseResult& result : this->Results)
+  {
+    EXPECT_EQ(result.status, "pass");
+  }
+  EXPECT_EQ(this->Results[2].backend, "x");
+  EXPECT_EQ(workers(), (std::vector<std::string>{ "auto", "osmesa", "x", "auto" }));
+}
+
+INSTANTIATE_TEST_SUITE_P(, BatchRun, testing::Bool(),
+  [](const testing::TestParamInfo<bool>& info) { return info.param ? "ProcessPerCase" : "Workers"; });

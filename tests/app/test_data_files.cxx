@@ -41,8 +41,11 @@
 #include <vtkXMLStructuredGridWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -443,6 +446,92 @@ TEST(DataFiles, OtherToolsScenesImportUnderTheLabShading)
   const std::string badJson = folder() + "/bad.gltf";
   writeText(badJson, "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [");
   expectOneLine(render({ badJson }), badJson);
+}
+
+// A square -1..1 at z = 0, facing the camera, in a glTF file: a point light 1 above its
+// middle (range 10: VTK's attenuation 1 / (1 + d^2)) and the material given.
+std::string gltfSquare(const std::string& material)
+{
+  return R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_lights_punctual"],
+    "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "range": 10}]}},
+    "scene": 0, "scenes": [{"nodes": [0, 1]}],
+    "nodes": [{"mesh": 0}, {"translation": [0, 0, 1], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+    "materials": [)" +
+    material + R"(],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": 0}]}],
+    "buffers": [{"byteLength": 108, "uri": "data:application/octet-stream;base64,AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAACAPwAAgD8AAAAAAACAvwAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAACAAMA"}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
+      {"buffer": 0, "byteOffset": 96, "byteLength": 12}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
+      {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+      {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}]})";
+}
+
+// A white matte square -1..1 at z = 0 in a VRML file, after its lights.
+std::string vrmlSquare(const std::string& lights)
+{
+  return "#VRML V2.0 utf8\n" + lights +
+    "\nShape { appearance Appearance { material Material { diffuseColor 1 1 1 specularColor 0 0 0 } }\n"
+    "  geometry IndexedFaceSet { coord Coordinate { point [ -1 -1 0, 1 -1 0, 1 1 0, -1 1 0 ] }"
+    " coordIndex [ 0 1 2 3 -1 ] } }\n";
+}
+
+// The middle pixel of another tool's scene file (placed at z by a scene file) seen from 5
+// in front, in 0..1.
+glm::dvec3 middleOf(const std::string& name, const std::string& text, double z = 0, std::vector<std::string> options = {})
+{
+  const std::string file = folder() + "/" + name;
+  writeText(file, text);
+  const std::string scene = folder() + "/" + name + ".json";
+  writeText(scene,
+    R"({"version": 1, "camera": {"position": [0, 0, 5], "focal_point": [0, 0, 0]}, "objects": [{"model": ")" +
+      file + R"(", "position": [0, 0, )" + std::to_string(z) + "]}]}");
+  options.insert(options.begin(), { scene, "--anti-aliasing", "none" });
+  const labtest::Run run = render(options, name + ".png");
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  const labtest::Image image = labtest::readPng(folder() + "/" + name + ".png");
+  const std::uint8_t* middle = image.at(image.width / 2, image.height / 2);
+  return glm::dvec3(middle[0], middle[1], middle[2]) / 255.0;
+}
+
+void expectNear(const glm::dvec3& pixel, const glm::dvec3& expected)
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    EXPECT_NEAR(255 * pixel[c], 255 * std::min(expected[c], 1.0), 2.0) << "channel " << c;
+  }
+}
+
+TEST(DataFiles, AnImportedScenesOwnLightsLightIt)
+{
+  // (ambient 0.2, the light's share as the only one, + N.L 1) x colour x intensity x Kd 1.
+  const std::string sun = "DirectionalLight { direction 0 0 -1 color 1 0.5 0.25 intensity 0.8 }";
+  expectNear(middleOf("sun.wrl", vrmlSquare(sun)), 1.2 * 0.8 * glm::dvec3(1, 0.5, 0.25));
+  // Two lights share the lab's ambient: 0.1 each.
+  expectNear(middleOf("suns.wrl", vrmlSquare(sun + "\n" + sun)), 2 * 1.1 * 0.8 * glm::dvec3(1, 0.5, 0.25));
+  // Lights given replace the file's.
+  expectNear(middleOf("sun.wrl", vrmlSquare(sun), 0, { "--light", "dir:0,0,-1:color=0.5,0.5,0.5" }),
+    glm::dvec3(1.2 * 0.5));
+  // glTF's point light at its node's origin, 1 above: attenuation 0.5 (VTK 9.1 alone puts it
+  // 2 above); metallic 0 and roughness 1 are Ks 0.04 and Ns 1, whose specular term adds
+  // 0.5 x 0.04 x 0.5 at the middle. The scene's placement moves the light with the square.
+  const std::string dull =
+    gltfSquare(R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1], "metallicFactor": 0, "roughnessFactor": 1}})");
+  const glm::dvec3 lit = glm::dvec3(1.2 * 0.5 + 0.5 * 0.04 * 0.5);
+  expectNear(middleOf("dull.gltf", dull), lit);
+  expectNear(middleOf("dull.gltf", dull, -1), lit);
+  expectNear(middleOf("dull.gltf", dull, 0, { "--light", "point:0,0,1:att=1,0,1" }), lit);
+}
+
+TEST(DataFiles, GltfMaterialsBecomeTheLabs)
+{
+  // Metallic 1: Ks the base colour; roughness 0.5: Ns 30, N.H 1 at the middle; the emissive
+  // factor is added after the light. Under a white light of 0.5 from the camera:
+  // (1.2 x 0.5) x base + 0.5 x 0.5 x base + emission.
+  const std::string metal = gltfSquare(R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1],
+    "metallicFactor": 1, "roughnessFactor": 0.5}, "emissiveFactor": [0, 0, 0.3]})");
+  expectNear(middleOf("metal.gltf", metal, 0, { "--light", "dir:0,0,-1:color=0.5,0.5,0.5" }),
+    0.85 * glm::dvec3(1, 0.5, 0.25) + glm::dvec3(0, 0, 0.3));
 }
 
 TEST(DataFiles, TheLookSetsTheMaterialRepresentationAndColourMapping)

@@ -1,6 +1,7 @@
 #include "LabBatchRun.h"
 
 #include "LabChildProcess.h"
+#include "LabWorkerProcess.h"
 
 #include <sys/wait.h>
 
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -48,7 +50,7 @@ std::string lastLine(const std::string& text)
 struct Running
 {
   size_t index;
-  ChildProcess process;
+  CaseProcess* process;
   Clock::time_point start;
 };
 
@@ -63,14 +65,16 @@ public:
   }
 
   // The case's command line: the batch's options, then the case's (a later option wins).
-  std::vector<std::string> command() const
+  CaseCommand command() const
   {
-    std::vector<std::string> words{ this->Settings.program, this->Item.input, "--backend", this->backend() };
+    CaseCommand command{ this->Settings.program, this->backend(), { this->Item.input, "--backend", this->backend() },
+      (this->Folder / "stdout.txt").string(), (this->Folder / "stderr.txt").string() };
+    std::vector<std::string>& words = command.arguments;
     words.insert(words.end(), this->Item.options.begin(), this->Item.options.end());
     if (this->Settings.updateBaselines)
     {
       words.insert(words.end(), { "--output", this->Item.baseline });
-      return words;
+      return command;
     }
     words.insert(words.end(), { "--output", (this->Folder / "render.png").string() });
     if (!this->baselineMissing())
@@ -87,10 +91,10 @@ public:
         words.insert(words.end(), { "--reference-tolerance", std::to_string(*this->Item.tolerance) });
       }
     }
-    return words;
+    return command;
   }
 
-  std::string start(ChildProcess& process)
+  std::string start(CaseProcess& process)
   {
     std::error_code error;
     fs::remove_all(this->Folder, error); // nothing left of an earlier run
@@ -102,8 +106,7 @@ public:
         return folder.string() + ": cannot be made (" + error.message() + ")";
       }
     }
-    return process.start(
-      this->command(), (this->Folder / "stdout.txt").string(), (this->Folder / "stderr.txt").string());
+    return process.start(this->command());
   }
 
   CaseResult finish(int status, bool timedOut, double seconds) const
@@ -155,7 +158,24 @@ public:
   }
 
 private:
-  std::string backend() const { return this->Item.backend.empty() ? this->Settings.backend : this->Item.backend; }
+  // The backend the case renders on: its options' last --backend, else the manifest's, else the batch's.
+  std::string backend() const
+  {
+    std::string backend = this->Item.backend.empty() ? this->Settings.backend : this->Item.backend;
+    const std::vector<std::string>& options = this->Item.options;
+    for (size_t i = 0; i < options.size(); ++i)
+    {
+      if (options[i] == "--backend" && i + 1 < options.size())
+      {
+        backend = options[i + 1];
+      }
+      else if (options[i].rfind("--backend=", 0) == 0)
+      {
+        backend = options[i].substr(10);
+      }
+    }
+    return backend;
+  }
   bool baselineMissing() const
   {
     std::error_code error;
@@ -211,34 +231,45 @@ std::vector<CaseResult> runCases(const Manifest& manifest, const BatchSettings& 
     }
     results[index] = std::move(result);
   };
+  // Per job, a new process for each case or one worker that renders case after case.
+  std::vector<std::unique_ptr<CaseProcess>> processes;
+  std::vector<CaseProcess*> idle;
+  for (int i = 0; i < settings.jobs; ++i)
+  {
+    processes.push_back(settings.processPerCase ? std::unique_ptr<CaseProcess>(std::make_unique<ChildProcess>())
+                                                : std::make_unique<WorkerProcess>());
+    idle.push_back(processes.back().get());
+  }
   std::vector<Running> running;
   size_t next = 0;
   while (next < runs.size() || !running.empty())
   {
-    while (running.size() < size_t(settings.jobs) && next < runs.size())
+    while (!idle.empty() && next < runs.size())
     {
-      Running started{ next++, {}, Clock::now() };
-      if (std::string why = runs[started.index].start(started.process); !why.empty())
+      Running started{ next++, idle.back(), Clock::now() };
+      if (std::string why = runs[started.index].start(*started.process); !why.empty())
       {
         done(started.index, CaseResult{ "error", why, {}, {}, 0, {}, {}, {}, {} });
         continue;
       }
-      running.push_back(std::move(started));
+      idle.pop_back();
+      running.push_back(started);
     }
     for (auto it = running.begin(); it != running.end();)
     {
       const double seconds = std::chrono::duration<double>(Clock::now() - it->start).count();
-      std::optional<int> status = it->process.poll();
+      std::optional<int> status = it->process->poll();
       const bool late = !status && seconds > manifest.cases[it->index].timeout;
       if (late)
       {
-        status = it->process.kill();
+        status = it->process->kill();
       }
       if (!status)
       {
         ++it;
         continue;
       }
+      idle.push_back(it->process);
       done(it->index, runs[it->index].finish(*status, late, seconds));
       it = running.erase(it);
     }

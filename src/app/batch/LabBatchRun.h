@@ -1,4 +1,4 @@
-// Running a manifest's cases, each in its own lablight process, a few at a time.
+// Running a manifest's cases a few at a time, in batch workers or a process each.
 #ifndef LabBatchRun_h
 #define LabBatchRun_h
 
@@ -18,6 +18,7 @@ struct BatchSettings
   bool updateBaselines = false;
   std::string backend = "auto"; // for cases that name none
   bool quiet = false;           // no line per case on stdout
+  bool processPerCase = false;  // a new process for each case, not workers (LabBatchWorker.h)
 };
 
 struct CaseResult

@@ -1,5 +1,7 @@
 #include "LabOptions.h"
 
+#include "LabBatchWorker.h"
+
 #include "LabError.h"
 #include "LabExitCode.h"
 #include "LabLightOption.h"
@@ -133,10 +135,11 @@ void checkBatch(const Options& options)
 {
   if (options.batch.empty())
   {
-    if (!options.report.empty() || options.updateBaselines || options.jobs != 1)
+    if (!options.report.empty() || options.updateBaselines || options.processPerCase || options.jobs != 1)
     {
       usageError(std::string(!options.report.empty() ? "--report"
                      : options.updateBaselines       ? "--update-baselines"
+                     : options.processPerCase        ? "--process-per-case"
                                                      : "-j") +
         " goes with --batch");
     }
@@ -471,10 +474,13 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--texture-root", options.textureRoot,
     "read maps only from inside this folder (links and .. resolved), for untrusted models");
   app.add_option("--compare", options.compare, "compare this PNG, not a render, with --reference");
-  app.add_option("--batch", options.batch, "run the cases of this manifest (see README), each in its own process");
+  app.add_option("--batch", options.batch, "run the cases of this manifest (see README)");
   app.add_option("--report", options.report, "with --batch: write report.json, junit.xml and index.html here");
   app.add_option("-j,--jobs", options.jobs, "with --batch: cases run at once")->capture_default_str();
   app.add_flag("--update-baselines", options.updateBaselines, "with --batch: write the renders as the new baselines");
+  app.add_flag("--process-per-case", options.processPerCase,
+    "with --batch: a new lablight process for each case, not a few that render case after case");
+  app.add_flag(batchWorkerOption, options.batchWorker)->group(""); // the batch's own, not for users
   app.add_flag("--verbose", options.verbose, "print what VTK and LabLight report");
   app.add_flag("--quiet", options.quiet, "print errors only");
   app.set_version_flag("--version", std::string("lablight ") + LABLIGHT_VERSION);

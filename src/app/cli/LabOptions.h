@@ -45,6 +45,8 @@ struct Options
   std::string report;           // the batch's report folder
   int jobs = 1;                 // cases run at once
   bool updateBaselines = false; // the batch writes its renders as the baselines
+  bool processPerCase = false;  // the batch starts a lablight for each case, not workers
+  bool batchWorker = false;     // render the cases a batch sends on stdin (LabBatchWorker.h)
 };
 
 /// The largest image --resolution may ask for (8192x8192): the framebuffers and the

@@ -3,6 +3,7 @@
 #include "LabError.h"
 #include "LabExitCode.h"
 #include "LabFileChecks.h"
+#include "LabPbrMaterial.h"
 #include "LabScene.h"
 #include "vtkLabOutputWindow.h"
 
@@ -258,7 +259,7 @@ std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path)
   return blocks;
 }
 
-std::vector<vtkSmartPointer<vtkActor>> importScene(const std::string& path, vtkRenderer* renderer)
+ImportedScene importScene(const std::string& path, vtkRenderer* renderer)
 {
   if (std::string why = fileProblem(path); !why.empty())
   {
@@ -306,12 +307,21 @@ std::vector<vtkSmartPointer<vtkActor>> importScene(const std::string& path, vtkR
     }
     problem = problem.empty() ? errors.first() : problem;
   }
-  // The scene's lights, or the default rig, light it as lablight's own models.
+  ImportedScene scene;
   while (renderer->GetLights()->GetNumberOfItems() > lights)
   {
-    renderer->RemoveLight(vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(lights)));
+    vtkLight* light = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(lights));
+    if (extension == ".gltf" || extension == ".glb")
+    {
+      // glTF's lights are at their node's origin, shining down its -z; VTK 9.1 leaves them at
+      // vtkLight's default (0, 0, 1) of the node.
+      light->SetPosition(0, 0, 0);
+      light->SetFocalPoint(0, 0, -1);
+    }
+    scene.lights.emplace_back(light);
+    renderer->RemoveLight(light);
   }
-  std::vector<vtkSmartPointer<vtkActor>> imported;
+  std::vector<vtkSmartPointer<vtkActor>>& imported = scene.actors;
   actors = renderer->GetActors(); // the renderer makes the collection afresh from its props
   for (actors->InitTraversal(); vtkActor* actor = actors->GetNextActor();)
   {
@@ -328,6 +338,10 @@ std::vector<vtkSmartPointer<vtkActor>> importScene(const std::string& path, vtkR
     }
     throw Error(exitcode::badInput, path + ": cannot be imported" + (problem.empty() ? ": no meshes" : ": " + problem));
   }
-  return imported;
+  for (vtkActor* actor : imported)
+  {
+    labMaterialFromPbr(actor);
+  }
+  return scene;
 }
 }

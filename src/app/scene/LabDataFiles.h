@@ -10,6 +10,7 @@
 
 class vtkActor;
 class vtkDataSet;
+class vtkLight;
 class vtkRenderer;
 
 namespace lablight
@@ -25,9 +26,17 @@ bool isImportedScene(const std::string& path);
 /// naming the file when it cannot be read or holds no cells.
 std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path);
 
-/// Imports another tool's scene into the renderer (the first of its window) and gives its
-/// actors; throws Error naming the file when nothing could be imported.
-std::vector<vtkSmartPointer<vtkActor>> importScene(const std::string& path, vtkRenderer* renderer);
+/// Another tool's scene: its actors, in the renderer, and its lights, taken out of it.
+struct ImportedScene
+{
+  std::vector<vtkSmartPointer<vtkActor>> actors;
+  std::vector<vtkSmartPointer<vtkLight>> lights;
+};
+
+/// Imports another tool's scene into the renderer (the first of its window); its lights are
+/// given back, not left in the renderer. Throws Error naming the file when nothing could
+/// be imported.
+ImportedScene importScene(const std::string& path, vtkRenderer* renderer);
 }
 
 #endif

@@ -51,7 +51,8 @@ struct Scene
   std::optional<ShadingModel> shading;
   std::optional<ColorSpace> colorSpace;               // none given: linear
   std::optional<AntiAliasing> antiAliasing;           // none given: fxaa
-  std::optional<std::vector<LightParameters>> lights; // none given: the default light rig
+  std::optional<std::vector<LightParameters>> lights; // none given: imported scenes' own, else the default rig
+  bool shadowsForAll = false;                         // --shadows: every directional and spot light casts them
   std::vector<ObjectSpec> objects;
   std::vector<ScatterSpec> scatters;
 };

@@ -2,6 +2,7 @@
 
 #include "LabDataActors.h"
 #include "LabDataFiles.h"
+#include "LabImportedLights.h"
 #include "LabLights.h"
 #include "LabShading.h"
 #include "vtkLabPolyDataMapper.h"
@@ -64,7 +65,13 @@ public:
     std::vector<vtkSmartPointer<vtkActor>> actors;
     if (isImportedScene(object.model))
     {
-      actors = importScene(object.model, this->Renderer);
+      ImportedScene scene = importScene(object.model, this->Renderer);
+      actors = scene.actors;
+      std::vector<vtkLight*> lights(scene.lights.begin(), scene.lights.end());
+      for (const LightParameters& light : lablight::importedLights(lights, matrix))
+      {
+        this->Lights.push_back(light);
+      }
     }
     else
     {
@@ -111,6 +118,9 @@ public:
     }
   }
 
+  /// The lights of the other tools' scenes placed, in the lab's terms.
+  const std::vector<LightParameters>& importedLights() const { return this->Lights; }
+
 private:
   vtkRenderer* Renderer;
   ImportLog Log;
@@ -118,6 +128,7 @@ private:
   size_t Total;
   size_t Placed = 0;
   std::map<std::string, std::vector<vtkSmartPointer<vtkActor>>> Imported;
+  std::vector<LightParameters> Lights;
 };
 
 // A uniform number in [0, 1) from 32 random bits: the same on every platform, unlike
@@ -310,7 +321,14 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
     progress(total, total);
   }
   built.size = sceneDiagonal(renderer);
-  built.specs = scene.lights ? *scene.lights : defaultLightRig();
+  // The scene's (or --light's) lights, else the other tools' scenes' own, else the default rig.
+  built.specs = scene.lights                        ? *scene.lights
+    : !models.importedLights().empty() ? models.importedLights()
+                                       : defaultLightRig();
+  for (LightParameters& spec : built.specs)
+  {
+    spec.shadows = spec.shadows || (scene.shadowsForAll && !spec.isPoint()); // VTK's maps: directional and spot
+  }
   for (const LightParameters& spec : built.specs)
   {
     built.lights.push_back(makeLight(spec));
