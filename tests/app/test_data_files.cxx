@@ -449,13 +449,15 @@ TEST(DataFiles, OtherToolsScenesImportUnderTheLabShading)
 }
 
 // A square -1..1 at z = 0, facing the camera, in a glTF file: a point light 1 above its
-// middle (range 10: VTK's attenuation 1 / (1 + d^2)) and the material given.
-std::string gltfSquare(const std::string& material)
+// middle (range 10: VTK's attenuation 1 / (1 + d^2)) and the material given; the square's
+// node moved along z.
+std::string gltfSquare(const std::string& material, double z = 0)
 {
   return R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_lights_punctual"],
     "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "range": 10}]}},
     "scene": 0, "scenes": [{"nodes": [0, 1]}],
-    "nodes": [{"mesh": 0}, {"translation": [0, 0, 1], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+    "nodes": [{"mesh": 0, "translation": [0, 0, )" +
+    std::to_string(z) + R"(]}, {"translation": [0, 0, 1], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
     "materials": [)" +
     material + R"(],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": 0}]}],
@@ -521,6 +523,11 @@ TEST(DataFiles, AnImportedScenesOwnLightsLightIt)
   expectNear(middleOf("dull.gltf", dull), lit);
   expectNear(middleOf("dull.gltf", dull, -1), lit);
   expectNear(middleOf("dull.gltf", dull, 0, { "--light", "point:0,0,1:att=1,0,1" }), lit);
+  // The file's own node transform stays under the scene's placement: the square 2 below the
+  // light, attenuation 0.2.
+  const std::string lower =
+    gltfSquare(R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1], "metallicFactor": 0, "roughnessFactor": 1}})", -1);
+  expectNear(middleOf("lower.gltf", lower), glm::dvec3(1.2 * 0.2 + 0.5 * 0.04 * 0.2));
 }
 
 TEST(DataFiles, GltfMaterialsBecomeTheLabs)

@@ -86,6 +86,14 @@ public:
     }
     for (vtkActor* actor : actors)
     {
+      // After the file's own placement of the actor (a glTF node's transform), if any.
+      if (vtkMatrix4x4* own = actor->GetUserMatrix())
+      {
+        vtkNew<vtkMatrix4x4> placed;
+        vtkMatrix4x4::Multiply4x4(matrix, own, placed);
+        actor->SetUserMatrix(placed);
+        continue;
+      }
       actor->SetUserMatrix(matrix);
     }
   }
