@@ -3,6 +3,7 @@
 # files and baselines), viewer/ (the window and its keys), batch/ (--batch: manifests, the
 # processes cases run in, the reports).
 add_library(LabLightApp STATIC
+  LabHugePages.cxx
   LabValueRanges.cxx
   batch/LabBatch.cxx
   batch/LabBatchRun.cxx

@@ -4,6 +4,7 @@
 #include "LabBatch.h"
 #include "LabBatchWorker.h"
 #include "LabError.h"
+#include "LabHugePages.h"
 #include "LabExitCode.h"
 #include "LabImageFile.h"
 #include "LabOSMesa.h"
@@ -213,6 +214,10 @@ int run(int argc, char** argv, WindowCache* windows = nullptr)
     throw Error(exitcode::badUsage, "no display to open a window on: give --output PNG");
   }
   const Scene scene = sceneOf(options);
+  if (!windows && modelBytes(scene) >= hugePagesInputBytes)
+  {
+    restartOnHugePages(argv);
+  }
 
   const AntiAliasing antiAliasing = scene.antiAliasing.value_or(AntiAliasing::FXAA);
   RenderWindowStart start =

@@ -1,5 +1,6 @@
 // Scene files and --light options: what they read, and the one line each mistake gets.
 #include "LabError.h"
+#include "LabHugePages.h"
 #include "LabExitCode.h"
 #include "LabLightOption.h"
 #include "LabNumbers.h"
@@ -301,4 +302,25 @@ TEST(Numbers, ExactlyTheCountAsked)
     << "spaces before a number are fine";
   EXPECT_FALSE(lablight::parseNumbers("1,2,nan", 3));
   EXPECT_FALSE(lablight::parseNumbers("1,2,3x", 3));
+}
+
+TEST_F(SceneFile, ModelBytesCountsEachFileOnce)
+{
+  // The fixture's crate.obj, named by an object and a scatter.
+  EXPECT_EQ(lablight::modelBytes(this->load(example)), fs::file_size(this->folder / "models" / "crate.obj"));
+}
+
+TEST(HugePages, AskedOnceWhereTheKernelAdvisesAndNoneIsGiven)
+{
+  std::string mode;
+  std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), mode);
+  const bool advised = mode.find("[madvise]") != std::string::npos;
+  setenv("GLIBC_TUNABLES", "glibc.malloc.check=0", 1);
+  EXPECT_EQ(lablight::askHugePagesForChildren(), advised);
+  EXPECT_STREQ(std::getenv("GLIBC_TUNABLES"), advised ? "glibc.malloc.check=0:glibc.malloc.hugetlb=1" : "glibc.malloc.check=0");
+  EXPECT_FALSE(lablight::askHugePagesForChildren()) << "asked already";
+  setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=0", 1);
+  EXPECT_FALSE(lablight::askHugePagesForChildren()) << "the user's own setting stays";
+  EXPECT_STREQ(std::getenv("GLIBC_TUNABLES"), "glibc.malloc.hugetlb=0");
+  unsetenv("GLIBC_TUNABLES");
 }

@@ -3,6 +3,7 @@
 #include "LabBatchReport.h"
 #include "LabError.h"
 #include "LabExitCode.h"
+#include "LabHugePages.h"
 #include "LabManifest.h"
 #include "LabRender.h"
 
@@ -24,6 +25,7 @@ int runBatch(const std::string& manifestPath, const BatchSettings& settings)
   {
     throw Error(exitcode::badInput, settings.reportDir + ": cannot be made a folder");
   }
+  askHugePagesForChildren(); // the workers' malloc, as a large input's restart would
   const auto start = std::chrono::steady_clock::now();
   const std::vector<CaseResult> results = runCases(manifest, settings);
   const BatchOutcome outcome{ manifest, results,

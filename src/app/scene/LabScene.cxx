@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -319,6 +320,27 @@ std::string fileProblem(const std::string& path)
     return path + ": " + (fs::exists(path, error) ? "not a regular file" : "no such file");
   }
   return std::ifstream(path) ? std::string() : path + ": cannot be read";
+}
+
+std::uintmax_t modelBytes(const Scene& scene)
+{
+  std::set<std::string> models;
+  for (const ObjectSpec& object : scene.objects)
+  {
+    models.insert(object.model);
+  }
+  for (const ScatterSpec& spec : scene.scatters)
+  {
+    models.insert(spec.model);
+  }
+  std::uintmax_t bytes = 0;
+  for (const std::string& model : models)
+  {
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(model, error);
+    bytes += error ? 0 : size;
+  }
+  return bytes;
 }
 
 Scene loadScene(const std::string& path)

@@ -9,6 +9,7 @@
 #include "LabLightParameters.h"
 #include "LabShadingModel.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,6 +57,10 @@ struct Scene
   std::vector<ObjectSpec> objects;
   std::vector<ScatterSpec> scatters;
 };
+
+/// The size of the files the scene's objects and scatters read, each counted once (not
+/// the maps they name).
+std::uintmax_t modelBytes(const Scene& scene);
 
 /// Why the file cannot be read ("path: no such file", ...), or empty when it can.
 std::string fileProblem(const std::string& path);
