@@ -14,6 +14,7 @@ lablight_add_benchmark(bench_obj_import bench_obj_import.cxx)
 # run with DISPLAY unset; it renders on EGL
 lablight_add_benchmark(bench_lab_shading bench_lab_shading.cxx)
 lablight_add_benchmark(bench_beyond_lab bench_beyond_lab.cxx)
+lablight_add_benchmark(bench_shading_scale bench_shading_scale.cxx)
 
 # No growth (RSS over 5000 frames and 500 imports): env -u DISPLAY build/bin/bench_memory
 lablight_add_benchmark(bench_memory bench_memory.cxx)

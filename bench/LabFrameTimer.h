@@ -7,10 +7,18 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <vector>
 
 namespace labbench
 {
+/// LABLIGHT_BENCH_SMOKE=1: tiny sizes and few frames, so that CI keeps the benchmarks alive.
+inline bool smoke()
+{
+  const char* value = std::getenv("LABLIGHT_BENCH_SMOKE");
+  return value && *value && *value != '0';
+}
+
 inline double frameMs(vtkRenderWindow* window)
 {
   const auto start = std::chrono::steady_clock::now();

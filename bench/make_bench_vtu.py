@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""Writes the benchmark's data file: VTK's wavelet on 100x100x100 hexahedra (1,000,000 cells)
-as an unstructured grid with its point array RTData, binary, zlib-compressed.
+"""Writes the benchmark's data file: VTK's wavelet on SIDE^3 hexahedra (default 100: 1,000,000
+cells) as an unstructured grid with its point array RTData, binary, zlib-compressed.
 
-Usage: /usr/bin/python3 bench/make_bench_vtu.py OUT.vtu
+Usage: /usr/bin/python3 bench/make_bench_vtu.py OUT.vtu [SIDE]
 """
 import sys
 
@@ -11,11 +11,12 @@ from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 source = vtkRTAnalyticSource()
-source.SetWholeExtent(0, 100, 0, 100, 0, 100)
+side = int(sys.argv[2]) if len(sys.argv) > 2 else 100
+source.SetWholeExtent(0, side, 0, side, 0, side)
 grid = vtkAppendFilter()
 grid.SetInputConnection(source.GetOutputPort())
 grid.Update()
-assert grid.GetOutput().GetNumberOfCells() == 1000000
+assert grid.GetOutput().GetNumberOfCells() == side ** 3
 writer = vtkXMLUnstructuredGridWriter()
 writer.SetFileName(sys.argv[1])
 writer.SetInputData(grid.GetOutput())

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""The benchmarks' report, from the folder bench/run fills: summary.md (the machine and
+its versions, then a table per comparison and per curve) and a PNG plot per curve, drawn
+headless by gnuplot. Inputs: Google Benchmark JSON files (NAME.json) and whole-process
+rounds (whole-NAME.txt: lines "TOOL WALL_S CPU_USER_S CPU_SYS_S PEAK_KIB").
+
+    report.py RESULTS_DIR
+"""
+import datetime
+import json
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+# Curves: name -> (json file, benchmark family, x: a counter's name or "arg", series
+# counters and their labels, x label, y label).
+CURVES = {
+    "triangles": ("bench_shading_scale.json", "ShadingAgainstTriangles", "triangles",
+                  {"lab_ms": "lab shading", "vtk_ms": "VTK's own shading"}, "triangles", "frame time (ms)"),
+}
+# Side-by-side tables: name -> (json file, benchmark family, row label from the name's
+# arguments, columns).
+TABLES = {
+    "shading at two resolutions": ("bench_shading_scale.json", "ShadingAtResolution", "x".join,
+                                   {"lab_ms": "lab (ms)", "vtk_ms": "VTK (ms)", "lab_over_vtk": "lab / VTK"}),
+}
+
+
+def runs(folder, file, family):
+    """(arguments, counters) of each run of the family, in order."""
+    path = folder / file
+    if not path.is_file():
+        return []
+    found = []
+    for run in json.loads(path.read_text())["benchmarks"]:
+        parts = run["name"].split("/")
+        if parts[0] == family:
+            found.append(([p for p in parts[1:] if not p.startswith("iterations:")], run))
+    return found
+
+
+def version(package):
+    out = subprocess.run(["dpkg-query", "-W", "-f", "${Version}", package], capture_output=True, text=True)
+    return out.stdout.strip() or "not installed"
+
+
+def machine():
+    cpu = "unknown CPU"
+    for line in Path("/proc/cpuinfo").read_text().splitlines():
+        if line.startswith("model name"):
+            cpu = line.split(":", 1)[1].strip()
+            break
+    return (f"{datetime.date.today()}, {cpu}, {os.cpu_count()} cores, Linux {platform.release()}; "
+            f"VTK {version('libvtk9.1')}, Mesa {version('libegl-mesa0')}, F3D {version('f3d')}")
+
+
+def plot(folder, name, points, series, xlabel, ylabel):
+    """Writes NAME.dat and NAME.png; returns the PNG's name, or None without gnuplot."""
+    data = folder / f"{name}.dat"
+    data.write_text("".join(f"{x} " + " ".join(str(y[s]) for s in series) + "\n" for x, y in points))
+    if not shutil.which("gnuplot"):
+        return None
+    lines = ", ".join(f"'{data}' using 1:{i + 2} with linespoints title \"{label}\""
+                      for i, label in enumerate(series.values()))
+    script = (f"set terminal pngcairo size 800,500\nset output '{folder / name}.png'\n"
+              f"set logscale xy\nset grid\nset key left top\nset xlabel '{xlabel}'\nset ylabel '{ylabel}'\n"
+              f"set title '{name}: {machine().split(';')[0]}' noenhanced\nplot {lines}\n")
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    return f"{name}.png"
+
+
+def whole(folder, path):
+    """The medians of a whole-process comparison's rounds, as Markdown rows."""
+    rounds = {}
+    for line in path.read_text().splitlines():
+        tool, wall, user, system, kib = line.split()
+        rounds.setdefault(tool, []).append((float(wall), float(user) + float(system), float(kib) / 1024))
+    medians = {tool: [statistics.median(r[i] for r in rs) for i in range(3)] for tool, rs in rounds.items()}
+    rows = [f"| {tool} | {w:.2f} s | {c:.2f} s | {m:.0f} MiB | {len(rounds[tool])} |" for tool, (w, c, m) in medians.items()]
+    tools = list(medians)
+    if len(tools) == 2:
+        a, b = (medians[t] for t in tools)
+        rows.append(f"| {tools[0]} / {tools[1]} | {a[0] / b[0]:.2f}x | {a[1] / b[1]:.2f}x | {a[2] / b[2]:.2f}x | |")
+    return rows
+
+
+def main():
+    folder = Path(sys.argv[1])
+    out = [f"# Benchmarks\n\n{machine()}\n"]
+    for title, (file, family, label, columns) in TABLES.items():
+        found = runs(folder, file, family)
+        if found:
+            out += [f"\n## {title}\n", "| | " + " | ".join(columns.values()) + " |",
+                    "|---" * (len(columns) + 1) + "|"]
+            out += [f"| {label(args)} | " + " | ".join(f"{run[c]:.3g}" for c in columns) + " |" for args, run in found]
+    for name, (file, family, x, series, xlabel, ylabel) in CURVES.items():
+        found = runs(folder, file, family)
+        if not found:
+            continue
+        points = [(run[x] if x != "arg" else float(args[0]), run) for args, run in found]
+        image = plot(folder, name, points, series, xlabel, ylabel)
+        out += [f"\n## {name}\n", f"| {xlabel} | " + " | ".join(series.values()) + " |", "|---" * (len(series) + 1) + "|"]
+        out += [f"| {x:.0f} | " + " | ".join(f"{y[s]:.3g}" for s in series) + " |" for x, y in points]
+        out += [f"\n![{name}]({image})"] if image else []
+    for path in sorted(folder.glob("whole-*.txt")):
+        out += [f"\n## whole process: {path.stem[6:]}\n", "| | wall | CPU | peak memory | rounds |", "|---|---|---|---|---|"]
+        out += whole(folder, path)
+    (folder / "summary.md").write_text("\n".join(out) + "\n")
+    print(folder / "summary.md")
+
+
+if __name__ == "__main__":
+    main()
