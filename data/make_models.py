@@ -12,8 +12,8 @@ import zlib
 MODELS = pathlib.Path(__file__).resolve().parent / "models"
 
 
-def write_png(path, width, height, pixel):
-    """An 8-bit RGB PNG; pixel(x, y) gives (r, g, b) in 0..1, row 0 at the top."""
+def write_png(path, width, height, pixel, alpha=False):
+    """An 8-bit RGB (or RGBA) PNG; pixel(x, y) gives (r, g, b[, a]) in 0..1, row 0 at the top."""
     rows = bytearray()
     for y in range(height):
         rows.append(0)
@@ -23,7 +23,7 @@ def write_png(path, width, height, pixel):
     def chunk(kind, data):
         return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
 
-    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    header = struct.pack(">IIBBBBB", width, height, 8, 6 if alpha else 2, 0, 0, 0)
     path.write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
                      + chunk(b"IDAT", zlib.compress(bytes(rows), 9)) + chunk(b"IEND", b""))
 
@@ -83,6 +83,63 @@ def crate_maps(size=256):
               for y in range(size)]
     write_png(MODELS / "crate_diffuse.png", size, size, lambda x, y: texels[y][x][0])
     write_png(MODELS / "crate_specular.png", size, size, lambda x, y: texels[y][x][1])
+
+
+def smoothstep(a, b, x):
+    t = max(0.0, min(1.0, (x - a) / (b - a)))
+    return t * t * (3 - 2 * t)
+
+
+def crate_height(u, v):
+    """The crate face's relief at (u, v), in millimetres: a raised rim with a bevel, and a
+    groove at each seam between planks (where crate_texel darkens them)."""
+    edge = min(u, v, 1 - u, 1 - v)
+    rim = 6 * (1 - smoothstep(RIM - 0.03, RIM, edge))
+    f = ((v - RIM) / ((1 - 2 * RIM) / 4)) % 1
+    groove = -4 * (1 - smoothstep(0.0, 0.05, min(f, 1 - f))) if edge >= RIM else 0
+    return rim + groove
+
+
+def crate_normal_map(size=256):
+    """crate_normal.png: the tangent-space normals of crate_height (x along u, y along the
+    texture's v, upwards), for a face 1 m across."""
+    def height(x, y):  # image rows go down, the texture's v up
+        return crate_height((x + 0.5) / size, 1 - (y + 0.5) / size) / 1000
+
+    def normal(x, y):
+        step = 1 / size
+        du = (height(min(x + 1, size - 1), y) - height(max(x - 1, 0), y)) / (2 * step)
+        dv = (height(x, max(y - 1, 0)) - height(x, min(y + 1, size - 1))) / (2 * step)
+        n = (-du, -dv, 1.0)
+        length = math.sqrt(sum(c * c for c in n))
+        return tuple(0.5 + 0.5 * c / length for c in n)
+
+    write_png(MODELS / "crate_normal.png", size, size, normal)
+
+
+def fence_map(size=128):
+    """fence.png: a diagonal lattice of weathered slats, transparent (alpha 0) between them."""
+    def texel(x, y):
+        u, v = (x + 0.5) / size, (y + 0.5) / size
+        a, b = (u + v) * 4 % 1, (u - v) * 4 % 1
+        slat = min(a, 1 - a) < 0.09 or min(b, 1 - b) < 0.09
+        frame = min(u, v, 1 - u, 1 - v) < 0.05
+        tone = 0.55 + 0.1 * math.sin(40 * u + 13 * v)
+        return (tone, 0.8 * tone, 0.6 * tone, 1.0 if slat or frame else 0.0)
+
+    write_png(MODELS / "fence.png", size, size, texel, alpha=True)
+
+
+def fence(name="fence", width=4.0, height=2.0):
+    """A vertical lattice fence at z = 0 facing +z, from y = 0 up: a cut-out of fence.png."""
+    w = width / 2
+    lines = [f"# {name}.obj: a {width:g} x {height:g} cut-out fence at z = 0, made by make_models.py",
+             f"mtllib {name}.mtl", f"o {name}",
+             f"v {-w} 0 0", f"v {w} 0 0", f"v {w} {height} 0", f"v {-w} {height} 0",
+             "vt 0 0", f"vt {width / height:g} 0", f"vt {width / height:g} 1", "vt 0 1", "vn 0 0 1",
+             f"usemtl {name}", "f 1/1/1 2/2/1 3/3/1 4/4/1"]
+    (MODELS / f"{name}.obj").write_text("\n".join(lines) + "\n")
+    write_mtl(name, {name: {"Kd": "1 1 1", "Ks": "0.1 0.1 0.1", "Ns": 8, "d": 1, "map_Kd": "fence.png"}})
 
 
 def crate(name, material):
@@ -148,5 +205,13 @@ if __name__ == "__main__":
     crate("crate_diffuse_only", {"Kd": "1 1 1", "Ks": "1 1 1", "Ns": 16, "d": 1, "map_Kd": "crate_diffuse.png"})
     crate("crate", {"Kd": "1 1 1", "Ks": "1 1 1", "Ns": 16, "d": 1,
                     "map_Kd": "crate_diffuse.png", "map_Ks": "crate_specular.png"})
+    # Beyond the lab: a normal map, a cut-out, emission.
+    crate_normal_map()
+    crate("crate_bumped", {"Kd": "1 1 1", "Ks": "1 1 1", "Ns": 16, "d": 1, "map_Kd": "crate_diffuse.png",
+                           "map_Ks": "crate_specular.png", "norm": "crate_normal.png"})
+    fence_map()
+    fence()
+    sphere("lamp", radius=0.25, slices=32, stacks=16, kd="0.1 0.1 0.1")
+    write_mtl("lamp", {"lamp": {"Kd": "0.1 0.1 0.1", "Ks": "0.5 0.5 0.5", "Ns": 64, "Ke": "1 0.75 0.35", "d": 1}})
     ground()
     plane("plane")
