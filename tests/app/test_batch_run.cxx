@@ -37,7 +37,8 @@ protected:
       << "case \"$1\" in\n"
       << "  *crash*) kill -SEGV $$ ;;\n"
       << "  *hang*) sleep 60 & echo $! > " << (this->Folder / "sleep.pid") << "; wait ;;\n"
-      << "  *slow*) sleep 1 ;;\n"
+      << "  *slow*) log=" << this->Folder.string() << "/$(basename \"$1\" .json).times\n"
+      << "    date +%s.%N > \"$log\"; sleep 1; date +%s.%N >> \"$log\" ;;\n"
       << "  *fail*) echo 'reference error 0.5 (threshold 0.1): MISMATCH'\n"
       << "    echo 'lablight: b.png: the render differs' >&2; exit 4 ;;\n"
       << "  *bad*) echo 'lablight: warning: first' >&2\n"
@@ -155,10 +156,25 @@ TEST_P(BatchRun, ACaseThatHangsIsKilledWithEverythingItStarted)
 
 TEST_P(BatchRun, JobsRunCasesAtOnce)
 {
+  // Whether the two cases' runs overlapped, from the times each wrote at its start and end
+  // (not from the batch's wall time, which a loaded machine stretches).
+  const auto overlapped = [this]
+  {
+    double start[2] = {};
+    double end[2] = {};
+    for (int i = 0; i < 2; ++i)
+    {
+      std::ifstream times(this->Folder / ("slow-" + std::to_string(i + 1) + ".times"));
+      EXPECT_TRUE(times >> start[i] >> end[i]) << "case " << i + 1 << " wrote its times";
+    }
+    return start[1] < end[0] && start[0] < end[1];
+  };
   const lablight::Manifest manifest{ "m.json", { item("slow-1"), item("slow-2") } };
-  EXPECT_GE(seconds(manifest), 2.0) << "one at a time";
+  seconds(manifest);
+  EXPECT_FALSE(overlapped()) << "one at a time";
   this->Settings.jobs = 2;
-  EXPECT_LT(seconds(manifest), 1.9) << "both at once";
+  seconds(manifest);
+  EXPECT_TRUE(overlapped()) << "both at once";
   EXPECT_EQ(this->Results[1].status, "pass");
 }
 
