@@ -14,13 +14,14 @@ vtk_module_add_module(LabLight::Shading
     LabLights.cxx
     LabShading.cxx
     LabShadingModel.cxx
+    vtkLabInstancedMapper.cxx
     vtkLabLight.cxx
     vtkLabPolyDataMapper.cxx
     vtkLabShading.cxx
     private/LabLightRig.cxx
     private/LabShaderCode.cxx
     ${lablight_shader_sources}
-  HEADERS vtkLabLight.h vtkLabPolyDataMapper.h vtkLabShading.h
+  HEADERS vtkLabInstancedMapper.h vtkLabLight.h vtkLabPolyDataMapper.h vtkLabShading.h
   NOWRAP_HEADERS LabAttenuation.h LabColorSpace.h LabLightParameters.h LabLights.h LabShading.h LabShadingModel.h)
 # The light rig and the GLSL glue (private/) are not installed.
 vtk_module_include(LabLight::Shading PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)

@@ -53,6 +53,11 @@ target_link_libraries(test_scene_builder PRIVATE LabLightApp LabLightingReferenc
 add_test(NAME test_scene_builder COMMAND test_scene_builder)
 set_tests_properties(test_scene_builder PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 
+# A scatter drawn as instances against one actor per copy, on every backend.
+lablight_add_test_program(test_instanced_copies test_instanced_copies.cxx)
+target_link_libraries(test_instanced_copies PRIVATE LabLightApp)
+lablight_add_backend_test(test_instanced_copies)
+
 # The interactive keys, on an X window under Xvfb.
 lablight_add_test_program(test_viewer_keys test_viewer_keys.cxx)
 target_link_libraries(test_viewer_keys PRIVATE LabLightApp)

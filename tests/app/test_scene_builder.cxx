@@ -4,6 +4,7 @@
 #include "LabLightingReference.h"
 #include "LabSceneBuilder.h"
 #include "LabTestSupport.h"
+#include "vtkLabInstancedMapper.h"
 #include "vtkLabLight.h"
 
 #include <vtkActor.h>
@@ -25,7 +26,7 @@ struct Built
   vtkSmartPointer<vtkRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
   lablight::BuiltScene scene;
-  std::vector<lablight::Vec3> positions; // of the actors with a placement, in order
+  std::vector<lablight::Vec3> positions; // of the copies, in order
   std::set<vtkMapper*> mappers;
 };
 
@@ -38,12 +39,15 @@ std::unique_ptr<Built> build(const lablight::Scene& scene)
   vtkActorCollection* actors = built->renderer->GetActors();
   vtkCollectionSimpleIterator it;
   actors->InitTraversal(it);
+  vtkNew<vtkMatrix4x4> m;
   while (vtkActor* actor = actors->GetNextActor(it))
   {
-    if (vtkMatrix4x4* m = actor->GetUserMatrix())
+    auto* copies = vtkLabInstancedMapper::SafeDownCast(actor->GetMapper());
+    for (vtkIdType i = 0; copies && i < copies->GetNumberOfInstances(); ++i)
     {
+      copies->GetInstance(i, m);
       built->positions.push_back({ m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3) });
-      built->mappers.insert(actor->GetMapper());
+      built->mappers.insert(copies);
     }
   }
   return built;

@@ -4,6 +4,7 @@
 #include "LabDataFiles.h"
 #include "LabLights.h"
 #include "LabShading.h"
+#include "vtkLabInstancedMapper.h"
 #include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
@@ -42,15 +43,24 @@ vtkSmartPointer<vtkMatrix4x4> placement(const Vec3& position, const Vec3& rotati
   return matrix;
 }
 
+// One part's geometry, settings and no copy yet: each placement adds one.
+vtkSmartPointer<vtkLabInstancedMapper> instancedMapper(vtkMapper* mapper)
+{
+  auto instanced = vtkSmartPointer<vtkLabInstancedMapper>::New();
+  instanced->vtkPolyDataMapper::ShallowCopy(mapper);
+  return instanced;
+}
+
 // The models of a scene, each imported once; later copies share mapper and materials.
 class Models
 {
 public:
-  Models(vtkRenderer* renderer, ImportLog log, const Progress& progress, size_t total)
+  Models(vtkRenderer* renderer, ImportLog log, const Progress& progress, size_t total, Copies copies)
     : Renderer(renderer)
     , Log(log)
     , Report(progress)
     , Total(total)
+    , Drawn(copies)
   {
   }
 
@@ -90,24 +100,38 @@ public:
       this->Report(this->Placed++, this->Total);
     }
     auto found = this->Imported.find(path);
-    if (found == this->Imported.end())
+    const bool first = found == this->Imported.end();
+    if (first)
     {
-      const std::vector<vtkSmartPointer<vtkActor>> actors = importActors(path, this->Renderer, this->Log);
-      for (vtkActor* actor : actors)
+      std::vector<vtkSmartPointer<vtkActor>> actors = importActors(path, this->Renderer, this->Log);
+      if (this->Drawn == Copies::Instanced)
       {
-        actor->SetUserMatrix(matrix);
+        for (vtkActor* actor : actors)
+        {
+          actor->SetMapper(instancedMapper(actor->GetMapper()));
+        }
       }
-      this->Imported.emplace(path, actors);
-      return;
+      found = this->Imported.emplace(path, actors).first;
     }
     for (vtkActor* original : found->second)
     {
-      vtkNew<vtkActor> copy;
-      copy->SetMapper(original->GetMapper());
-      copy->SetProperty(original->GetProperty());
-      copy->SetTexture(original->GetTexture());
-      copy->SetUserMatrix(matrix);
-      this->Renderer->AddActor(copy);
+      if (auto* instanced = vtkLabInstancedMapper::SafeDownCast(original->GetMapper()))
+      {
+        instanced->AddInstance(matrix);
+      }
+      else if (first)
+      {
+        original->SetUserMatrix(matrix);
+      }
+      else
+      {
+        vtkNew<vtkActor> copy;
+        copy->SetMapper(original->GetMapper());
+        copy->SetProperty(original->GetProperty());
+        copy->SetTexture(original->GetTexture());
+        copy->SetUserMatrix(matrix);
+        this->Renderer->AddActor(copy);
+      }
     }
   }
 
@@ -116,6 +140,7 @@ private:
   ImportLog Log;
   const Progress& Report;
   size_t Total;
+  Copies Drawn;
   size_t Placed = 0;
   std::map<std::string, std::vector<vtkSmartPointer<vtkActor>>> Imported;
 };
@@ -276,14 +301,15 @@ std::vector<LightParameters> defaultLightRig()
   return { key, fill };
 }
 
-BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress, bool maps)
+BuiltScene buildScene(
+  const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress, bool maps, Copies copies)
 {
   size_t total = scene.objects.size();
   for (const ScatterSpec& spec : scene.scatters)
   {
     total += static_cast<size_t>(spec.count);
   }
-  Models models(renderer, log, progress, total);
+  Models models(renderer, log, progress, total, copies);
   BuiltScene built;
   for (const ObjectSpec& object : scene.objects)
   {

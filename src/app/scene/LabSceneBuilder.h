@@ -47,11 +47,20 @@ struct BuiltScene
 /// How far the scene has loaded: models placed out of all to place.
 using Progress = std::function<void(size_t placed, size_t total)>;
 
+/// How the placements of an OBJ model are drawn: as instances, one actor per part of the
+/// model (vtkLabInstancedMapper) with every placement a copy; or one actor per part and
+/// placement, the same picture at a per-actor cost (kept for comparisons).
+enum class Copies
+{
+  Instanced,
+  Actors
+};
+
 /// Fills the renderer, drawn with the lab's shading (its maps off where `maps` is false), and
 /// returns what interaction needs; throws Error when a model cannot be imported. Copies of
 /// one model share its geometry and materials.
-BuiltScene buildScene(
-  const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress = {}, bool maps = true);
+BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, const Progress& progress = {},
+  bool maps = true, Copies copies = Copies::Instanced);
 
 /// Draws the data object with `look` instead, with the lab shading as given; throws Error
 /// (and leaves it as it was) when the look does not fit its data.
