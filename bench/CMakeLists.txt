@@ -19,3 +19,8 @@ lablight_add_benchmark(bench_beyond_lab bench_beyond_lab.cxx)
 lablight_add_benchmark(bench_memory bench_memory.cxx)
 target_link_libraries(bench_memory PRIVATE LabLightApp)
 target_compile_definitions(bench_memory PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Frame time against copies, instanced and per actor: env -u DISPLAY build/bin/bench_scatter
+lablight_add_benchmark(bench_scatter bench_scatter.cxx)
+target_link_libraries(bench_scatter PRIVATE LabLightApp)
+target_compile_definitions(bench_scatter PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
