@@ -1,5 +1,5 @@
 // Frame time against copies: a scatter of data/models/crate.obj (its diffuse and specular maps)
-// of 1 to 100,000 copies, one per 4 square units of ground, at 1280x720 on EGL, drawn as
+// of 1 to 100,000 copies (bench/scatter.sh's spread layout) at 1280x720 on EGL, drawn as
 // instances and as one actor per copy (to 10,000; 100,000 actors take minutes to build).
 // "build" is the scene's building, once; the time per iteration is one frame, GPU included,
 // with lablight's default FXAA.
@@ -19,9 +19,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 namespace
 {
+// bench/scatter.sh's "spread" layout: one copy per 4 square units, the camera and box growing
+// with the count, under lab8.json's lights.
 lablight::Scene scatter(int copies)
 {
   lablight::Scene scene;
@@ -33,12 +36,29 @@ lablight::Scene scatter(int copies)
   spec.min = { -half, 0, -half };
   spec.max = { half, 0, half };
   scene.scatters.push_back(spec);
+  scene.camera.position = lablight::Vec3{ 0, 0.75 * half, 1.7 * half };
+  scene.camera.focalPoint = lablight::Vec3{ 0, 0.5, 0 };
+  scene.camera.viewAngle = 30;
   scene.lights.emplace();
   lablight::LightParameters sun;
   sun.direction = { -0.4, -1.0, -0.5 };
-  sun.colour = { 0.8, 0.8, 0.8 };
+  sun.colour = { 0.35, 0.38, 0.5 };
   sun.ambient = 0.15;
+  sun.specular = 0.3;
   scene.lights->push_back(sun);
+  for (const auto& [position, colour] :
+    { std::pair<lablight::Vec3, lablight::Vec3>{ { -3.5, 1.6, 1.5 }, { 1, 0.7, 0.4 } },
+      std::pair<lablight::Vec3, lablight::Vec3>{ { 4, 1.2, -2.5 }, { 0.45, 0.7, 1 } } })
+  {
+    lablight::LightParameters lamp;
+    lamp.type = lablight::LightParameters::Type::Point;
+    lamp.position = position;
+    lamp.colour = colour;
+    lamp.range = 32;
+    lamp.ambient = 0.1;
+    lamp.specular = 1;
+    scene.lights->push_back(lamp);
+  }
   return scene;
 }
 
