@@ -19,15 +19,21 @@
 
 namespace
 {
-// Fifty textured crates (diffuse and specular maps), each turned and scaled, on the tiled
-// ground, in light that comes from the side so that a wrong yaw or normal shows, and with it
-// the crates' shadows.
+// Fifty textured crates (diffuse and specular maps), each turned and scaled, and a leaning
+// ellipsoid (a sphere stretched: its normals need the inverse transpose), on the tiled ground, in light that comes from
+// the side so that a wrong yaw or normal shows, and with it the crates' shadows.
 lablight::Scene crates(bool shadows)
 {
   lablight::Scene scene;
   lablight::ObjectSpec ground;
   ground.model = labtest::sourcePath("data/models/ground.obj");
   scene.objects.push_back(ground);
+  lablight::ObjectSpec leaning; // turned about every axis and scaled unevenly: an ellipsoid
+  leaning.model = labtest::sourcePath("data/models/sphere.obj");
+  leaning.position = { 0, 2.5, 2 };
+  leaning.rotation = { 25, 40, 15 };
+  leaning.scale = { 1.6, 0.5, 1 };
+  scene.objects.push_back(leaning);
   lablight::ScatterSpec spec;
   spec.model = labtest::sourcePath("data/models/crate.obj");
   spec.count = 50;
@@ -82,8 +88,8 @@ void expectTheSamePicture(bool shadows)
 {
   const Rendered instanced = render(crates(shadows), lablight::Copies::Instanced);
   const Rendered actors = render(crates(shadows), lablight::Copies::Actors);
-  EXPECT_EQ(instanced.actors, 2) << "the ground's and the crate's one part";
-  EXPECT_EQ(actors.actors, 51);
+  EXPECT_EQ(instanced.actors, 3) << "the ground's, the sphere's and the crate's one part";
+  EXPECT_EQ(actors.actors, 52);
   EXPECT_GT(labtest::luminanceDeviation(actors.image), 10) << "crates in the picture";
   // Within 1/255 but for a few silhouette pixels: a copy's vertices are placed in float on the
   // GPU, where VTK's per-actor matrix is composed in double, and llvmpipe snaps vertices to
@@ -151,14 +157,14 @@ TEST(InstancedCopies, ArePlacedAsTheScatterPlacesEachCopy)
   lablight::buildScene(crates(false), instanced, lablight::quietImport(), {}, true, lablight::Copies::Instanced);
   lablight::buildScene(crates(false), actors, lablight::quietImport(), {}, true, lablight::Copies::Actors);
   auto* mapper = vtkLabInstancedMapper::SafeDownCast(
-    vtkActor::SafeDownCast(instanced->GetActors()->GetItemAsObject(1))->GetMapper());
+    vtkActor::SafeDownCast(instanced->GetActors()->GetItemAsObject(2))->GetMapper());
   ASSERT_TRUE(mapper);
   ASSERT_EQ(mapper->GetNumberOfInstances(), 50);
   vtkNew<vtkMatrix4x4> placement;
   for (int i = 0; i < 50; ++i)
   {
     mapper->GetInstance(i, placement);
-    vtkMatrix4x4* expected = vtkActor::SafeDownCast(actors->GetActors()->GetItemAsObject(1 + i))->GetUserMatrix();
+    vtkMatrix4x4* expected = vtkActor::SafeDownCast(actors->GetActors()->GetItemAsObject(2 + i))->GetUserMatrix();
     for (int k = 0; k < 16; ++k)
     {
       ASSERT_EQ(placement->GetData()[k], expected->GetData()[k]) << "copy " << i << ", element " << k;
