@@ -77,13 +77,6 @@ void vtkLabInstancedMapper::AddInstance(const vtkMatrix4x4* placement)
   this->Modified();
 }
 
-void vtkLabInstancedMapper::RemoveAllInstances()
-{
-  this->Instances.clear();
-  this->InstancesTime.Modified();
-  this->Modified();
-}
-
 void vtkLabInstancedMapper::GetInstance(vtkIdType i, vtkMatrix4x4* placement) const
 {
   placement->DeepCopy(this->Instances.at(static_cast<size_t>(i)).data());

@@ -28,7 +28,6 @@ public:
 
   /// Adds a copy placed by `placement` (model to world); none: nothing is drawn.
   void AddInstance(const vtkMatrix4x4* placement);
-  void RemoveAllInstances();
   vtkIdType GetNumberOfInstances() const { return static_cast<vtkIdType>(this->Instances.size()); }
   /// The placement of copy `i`, in the order added.
   void GetInstance(vtkIdType i, vtkMatrix4x4* placement) const;
