@@ -6,6 +6,7 @@ rounds (whole-NAME.txt: lines "TOOL WALL_S CPU_USER_S CPU_SYS_S PEAK_KIB").
 
     report.py RESULTS_DIR
 """
+import csv
 import datetime
 import json
 import os
@@ -16,11 +17,20 @@ import subprocess
 import sys
 from pathlib import Path
 
-# Curves: name -> (json file, benchmark family, x: a counter's name or "arg", series
-# counters and their labels, x label, y label).
+# Curves from Google Benchmark files: name -> (json file, x: a counter's name or "arg",
+# series: (benchmark family, the run's field or counter, label), x label, y label).
 CURVES = {
-    "triangles": ("bench_shading_scale.json", "ShadingAgainstTriangles", "triangles",
-                  {"lab_ms": "lab shading", "vtk_ms": "VTK's own shading"}, "triangles", "frame time (ms)"),
+    "triangles": ("bench_shading_scale.json", "triangles",
+                  [("ShadingAgainstTriangles", "lab_ms", "lab shading"),
+                   ("ShadingAgainstTriangles", "vtk_ms", "VTK's own shading")], "triangles", "frame time (ms)"),
+    "copies": ("bench_scatter.json", "copies",
+               [("instanced", "real_time", "instanced (vtkLabInstancedMapper)"),
+                ("actors", "real_time", "an actor per copy")], "copies of the crate", "frame time (ms)"),
+}
+# Curves from CSV files: name -> (csv file, x column, y column, series column, x label, y label).
+CSV_CURVES = {
+    "copies, whole process": ("scatter.csv", "copies", "seconds", "layout", "copies of the crate",
+                              "lablight SCENE --output, wall time (s)"),
 }
 # Side-by-side tables: name -> (json file, benchmark family, row label from the name's
 # arguments, columns).
@@ -58,19 +68,27 @@ def machine():
             f"VTK {version('libvtk9.1')}, Mesa {version('libegl-mesa0')}, F3D {version('f3d')}")
 
 
-def plot(folder, name, points, series, xlabel, ylabel):
-    """Writes NAME.dat and NAME.png; returns the PNG's name, or None without gnuplot."""
-    data = folder / f"{name}.dat"
-    data.write_text("".join(f"{x} " + " ".join(str(y[s]) for s in series) + "\n" for x, y in points))
-    if not shutil.which("gnuplot"):
-        return None
-    lines = ", ".join(f"'{data}' using 1:{i + 2} with linespoints title \"{label}\""
-                      for i, label in enumerate(series.values()))
-    script = (f"set terminal pngcairo size 800,500\nset output '{folder / name}.png'\n"
-              f"set logscale xy\nset grid\nset key left top\nset xlabel '{xlabel}'\nset ylabel '{ylabel}'\n"
-              f"set title '{name}: {machine().split(';')[0]}' noenhanced\nplot {lines}\n")
-    subprocess.run(["gnuplot"], input=script, text=True, check=True)
-    return f"{name}.png"
+def curve(folder, name, points, labels, xlabel, ylabel):
+    """The curve's table, and its plot (NAME.dat and NAME.png) where gnuplot is installed."""
+    if not points:
+        return []
+    slug = "".join(c if c.isalnum() else "-" for c in name)
+    data = folder / f"{slug}.dat"
+    data.write_text("".join(f"{x} " + " ".join(str(y.get(label, "NaN")) for label in labels) + "\n"
+                            for x, y in points))
+    rows = [f"\n## {name}\n", f"| {xlabel} | " + " | ".join(labels) + " |", "|---" * (len(labels) + 1) + "|"]
+    rows += [f"| {x:.0f} | " + " | ".join(f"{y[label]:.3g}" if label in y else "" for label in labels) + " |"
+             for x, y in points]
+    if shutil.which("gnuplot"):
+        lines = ", ".join(f"'{data}' using 1:{i + 2} with linespoints title \"{label}\" noenhanced"
+                          for i, label in enumerate(labels))
+        script = (f"set terminal pngcairo size 800,500\nset output '{folder / slug}.png'\n"
+                  f"set logscale xy\nset grid\nset key left top\nset xlabel '{xlabel}' noenhanced\n"
+                  f"set ylabel '{ylabel}' noenhanced\nset title '{name}: {machine().split(';')[0]}' noenhanced\n"
+                  f"plot {lines}\n")
+        subprocess.run(["gnuplot"], input=script, text=True, check=True, stderr=subprocess.DEVNULL)
+        rows.append(f"\n![{name}]({slug}.png)")
+    return rows
 
 
 def whole(folder, path):
@@ -97,15 +115,21 @@ def main():
             out += [f"\n## {title}\n", "| | " + " | ".join(columns.values()) + " |",
                     "|---" * (len(columns) + 1) + "|"]
             out += [f"| {label(args)} | " + " | ".join(f"{run[c]:.3g}" for c in columns) + " |" for args, run in found]
-    for name, (file, family, x, series, xlabel, ylabel) in CURVES.items():
-        found = runs(folder, file, family)
-        if not found:
+    for name, (file, x, series, xlabel, ylabel) in CURVES.items():
+        points = {}  # x -> {label: y}
+        for family, field, label in series:
+            for args, run in runs(folder, file, family):
+                points.setdefault(run[x] if x != "arg" else float(args[0]), {})[label] = run[field]
+        out += curve(folder, name, sorted(points.items()), [label for _, _, label in series], xlabel, ylabel)
+    for name, (file, x, y, by, xlabel, ylabel) in CSV_CURVES.items():
+        path = folder / file
+        if not path.is_file():
             continue
-        points = [(run[x] if x != "arg" else float(args[0]), run) for args, run in found]
-        image = plot(folder, name, points, series, xlabel, ylabel)
-        out += [f"\n## {name}\n", f"| {xlabel} | " + " | ".join(series.values()) + " |", "|---" * (len(series) + 1) + "|"]
-        out += [f"| {x:.0f} | " + " | ".join(f"{y[s]:.3g}" for s in series) + " |" for x, y in points]
-        out += [f"\n![{name}]({image})"] if image else []
+        points = {}
+        for row in csv.DictReader(path.open()):
+            points.setdefault(float(row[x]), {})[row[by]] = float(row[y])
+        labels = sorted({label for values in points.values() for label in values})
+        out += curve(folder, name, sorted(points.items()), labels, xlabel, ylabel)
     for path in sorted(folder.glob("whole-*.txt")):
         out += [f"\n## whole process: {path.stem[6:]}\n", "| | wall | CPU | peak memory | rounds |", "|---|---|---|---|---|"]
         out += whole(folder, path)
