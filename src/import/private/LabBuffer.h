@@ -1,8 +1,12 @@
 // A std::vector whose resize leaves new elements uninitialised, so that threads can
-// fill its parts without one thread first zeroing (and faulting in) all of it.
+// fill its parts without one thread first zeroing (and faulting in) all of it; large
+// ones lie in huge pages.
 #ifndef LabBuffer_h
 #define LabBuffer_h
 
+#include "LabHugePages.h"
+
+#include <cstdlib>
 #include <memory>
 #include <new>
 #include <utility>
@@ -23,6 +27,23 @@ struct UninitialisedAllocator : std::allocator<T>
   template <typename U>
   UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept
   {
+  }
+
+  T* allocate(std::size_t n)
+  {
+    return inHugePages(n * sizeof(T)) ? static_cast<T*>(allocateHugePages(n * sizeof(T)))
+                                      : std::allocator<T>::allocate(n);
+  }
+  void deallocate(T* at, std::size_t n)
+  {
+    if (inHugePages(n * sizeof(T)))
+    {
+      std::free(at);
+    }
+    else
+    {
+      std::allocator<T>::deallocate(at, n);
+    }
   }
 
   template <typename U>

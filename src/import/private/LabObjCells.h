@@ -3,6 +3,8 @@
 #ifndef LabObjCells_h
 #define LabObjCells_h
 
+#include "LabHugePages.h"
+
 #include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -23,8 +25,8 @@ struct CellsOut
 
   void allocate(vtkIdType cells, vtkIdType ids)
   {
-    this->offsets->SetNumberOfValues(cells + 1);
-    this->connectivity->SetNumberOfValues(ids);
+    setNumberOfValues(this->offsets.Get(), cells + 1);
+    setNumberOfValues(this->connectivity.Get(), ids);
     this->offset = this->offsets->GetPointer(0);
     this->id = this->connectivity->GetPointer(0);
     *this->offset++ = 0;

@@ -1,5 +1,6 @@
 #include "LabObjMesh.h"
 
+#include "LabHugePages.h"
 #include "LabObjCells.h"
 #include "LabTriangulate.h"
 
@@ -58,6 +59,7 @@ public:
       [this](size_t, std::uint32_t begin, std::uint32_t end, ElementKind kind, std::int32_t)
       {
         const vtkIdType n = end - begin;
+        this->Corners += static_cast<size_t>(n);
         switch (kind)
         {
           case ElementKind::Face:
@@ -76,11 +78,12 @@ public:
     {
       return nullptr;
     }
+    this->reservePoints(std::min(this->Corners, this->Data.numberOfPositions()));
     this->TriangleCells.allocate(this->Triangles, 3 * this->Triangles);
     this->LineCells.allocate(this->Lines, this->LineIds);
     this->VertCells.allocate(this->Verts, this->Verts);
     this->CellPart->SetName(partArrayName);
-    this->CellPart->SetNumberOfValues(this->Verts + this->Lines + this->Triangles);
+    setNumberOfValues(this->CellPart.Get(), this->Verts + this->Lines + this->Triangles);
     std::int32_t* vertPart = this->CellPart->GetPointer(0);
     std::int32_t* linePart = vertPart + this->Verts;
     std::int32_t* trianglePart = linePart + this->Lines;
@@ -151,6 +154,7 @@ public:
   vtkSmartPointer<vtkPolyData> pointCloud()
   {
     const auto n = static_cast<std::int32_t>(this->Data.numberOfPositions());
+    this->reservePoints(static_cast<size_t>(n));
     this->Verts = n;
     this->VertCells.allocate(n, n);
     this->CellPart->SetName(partArrayName);
@@ -168,6 +172,16 @@ public:
   }
 
 private:
+  /// Room for the points a mesh will likely have (at most one per corner): untouched
+  /// room costs no memory, and growing them copied them (memmove in the profile).
+  void reservePoints(size_t points)
+  {
+    this->NextPoint.reserve(points);
+    this->PointCorner.reserve(points);
+    this->PointTexcoord.reserve(points);
+    this->PointNormalKey.reserve(points);
+  }
+
   template <typename Visit>
   void forEachElement(std::int32_t material, Visit visit)
   {
@@ -235,7 +249,7 @@ private:
     auto mesh = vtkSmartPointer<vtkPolyData>::New();
     vtkNew<vtkFloatArray> coordinates;
     coordinates->SetNumberOfComponents(3);
-    coordinates->SetNumberOfTuples(n);
+    setNumberOfValues(coordinates.Get(), 3 * n);
     float* xyz = coordinates->GetPointer(0);
     for (vtkIdType p = 0; p < n; ++p)
     {
@@ -278,7 +292,7 @@ private:
     auto array = vtkSmartPointer<vtkFloatArray>::New();
     array->SetName(texcoordArrayName);
     array->SetNumberOfComponents(2);
-    array->SetNumberOfTuples(static_cast<vtkIdType>(this->PointTexcoord.size()));
+    setNumberOfValues(array.Get(), 2 * static_cast<vtkIdType>(this->PointTexcoord.size()));
     float* uv = array->GetPointer(0);
     for (const std::int32_t t : this->PointTexcoord)
     {
@@ -296,7 +310,7 @@ private:
     array->SetName("Normals");
     array->SetNumberOfComponents(3);
     const auto n = static_cast<vtkIdType>(this->PointNormalKey.size());
-    array->SetNumberOfTuples(n);
+    setNumberOfValues(array.Get(), 3 * n);
     float* out = array->GetPointer(0);
     std::fill(out, out + 3 * n, 0.0f);
     const std::int32_t* id = this->TriangleCells.connectivity->GetPointer(0);
@@ -345,7 +359,7 @@ private:
     auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
     array->SetName(colourArrayName);
     array->SetNumberOfComponents(3);
-    array->SetNumberOfTuples(static_cast<vtkIdType>(this->PointCorner.size()));
+    setNumberOfValues(array.Get(), 3 * static_cast<vtkIdType>(this->PointCorner.size()));
     unsigned char* rgb = array->GetPointer(0);
     for (size_t p = 0; p < this->PointCorner.size(); ++p)
     {
@@ -359,12 +373,13 @@ private:
   }
 
   const ObjData& Data;
-  std::vector<std::int32_t> FirstPoint;  // per position: the last point made from it
-  std::vector<std::int32_t> NextPoint;   // the point made before it from its position
-  std::vector<std::int32_t> PointCorner; // the corner a point copies; -1 - v for a bare position
-  std::vector<std::int32_t> PointTexcoord;
-  std::vector<std::int64_t> PointNormalKey;
+  Buffer<std::int32_t> FirstPoint;  // per position: the last point made from it
+  Buffer<std::int32_t> NextPoint;   // the point made before it from its position
+  Buffer<std::int32_t> PointCorner; // the corner a point copies; -1 - v for a bare position
+  Buffer<std::int32_t> PointTexcoord;
+  Buffer<std::int64_t> PointNormalKey;
   std::uint32_t Smoothing = 0;
+  size_t Corners = 0;
   vtkIdType Triangles = 0;
   vtkIdType Lines = 0;
   vtkIdType LineIds = 0;

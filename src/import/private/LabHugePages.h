@@ -1,0 +1,55 @@
+// Large arrays in transparent huge pages: one page fault per 2 MiB, not per 4 KiB (page
+// faults, expensive in a VM, were a fifth of a large import).
+#ifndef LabHugePages_h
+#define LabHugePages_h
+
+#include <vtkAOSDataArrayTemplate.h>
+
+#include <sys/mman.h>
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+namespace lablight
+{
+constexpr std::size_t hugePage = 2 << 20;
+
+/// Whether an array of `bytes` goes in huge pages (smaller ones stay with the allocator).
+inline bool inHugePages(std::size_t bytes)
+{
+  return bytes >= hugePage;
+}
+
+/// Uninitialised memory for `bytes`, in huge pages where the system gives them; std::free
+/// releases it. Throws std::bad_alloc.
+inline void* allocateHugePages(std::size_t bytes)
+{
+  const std::size_t rounded = (bytes + hugePage - 1) / hugePage * hugePage; // aligned_alloc's rule
+  void* memory = std::aligned_alloc(hugePage, rounded);
+  if (!memory)
+  {
+    throw std::bad_alloc();
+  }
+  madvise(memory, rounded, MADV_HUGEPAGE); // only advice: without it, 4 KiB pages
+  return memory;
+}
+
+/// Gives a VTK array (its components already set) `values` uninitialised values.
+template <typename Array>
+void setNumberOfValues(Array* array, vtkIdType values)
+{
+  using Value = typename Array::ValueType;
+  const std::size_t bytes = static_cast<std::size_t>(values) * sizeof(Value);
+  if (inHugePages(bytes))
+  {
+    array->SetArray(static_cast<Value*>(allocateHugePages(bytes)), values, 0, Array::VTK_DATA_ARRAY_FREE);
+  }
+  else
+  {
+    array->SetNumberOfValues(values);
+  }
+}
+}
+
+#endif
