@@ -286,3 +286,31 @@ TEST(ObjPieces, AStateSaidAgainIsNoNewRunOnEitherSideOfACut)
     EXPECT_EQ(materialOf(got.data, 2), "a");
   }
 }
+
+// The count looks for NUL bytes a stretch (64 KiB) at a time, not line by line: the first
+// one is still named by its line, wherever it lies (the first line, a line across a stretch's
+// end, the last line) and however the text is cut.
+TEST(ObjPieces, ANulByteIsNamedByItsLineWhereverItLies)
+{
+  const std::string line = "v 0.125 0.25 0.5\n"; // 17 bytes: lines cross 64 KiB marks
+  const size_t lines = 20000;
+  std::string clean;
+  for (size_t i = 0; i < lines; ++i)
+  {
+    clean += line;
+  }
+  for (const size_t at : { size_t(0), size_t(65535), size_t(65536), size_t(65540), size_t(200000), clean.size() - 2 })
+  {
+    std::string text = clean;
+    text[at] = '\0';
+    text[at + 300 < text.size() ? at + 300 : at] = '\0'; // a second one later on: the first is named
+    const std::string expected =
+      "cut.obj: line " + std::to_string(at / line.size() + 1) + ": binary data (a NUL byte); not an OBJ text file";
+    for (const size_t pieces : { 1, 2, 7 })
+    {
+      SCOPED_TRACE("NUL at " + std::to_string(at) + ", " + std::to_string(pieces) + " pieces");
+      EXPECT_EQ(parse(text, pieces).report.errorLine(), expected);
+    }
+  }
+  EXPECT_EQ(parse(clean, 2).report.errorLine(), "");
+}

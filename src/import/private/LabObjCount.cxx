@@ -3,6 +3,7 @@
 #include "LabObjLineReader.h"
 #include "LabObjLines.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -10,6 +11,12 @@
 
 namespace lablight::obj
 {
+namespace
+{
+/// Bytes searched for a NUL at a time: small enough to stay in the cache for the count.
+constexpr std::ptrdiff_t nulStretch = 64 << 10;
+}
+
 Counts& Counts::operator+=(const Counts& other)
 {
   this->positions += other.positions;
@@ -53,11 +60,20 @@ PieceCount count(std::string_view piece, const TextDone& done)
 {
   PieceCount result;
   Counts& counts = result.counts;
+  const char* pieceEnd = piece.data() + piece.size();
+  const char* clean = piece.data(); // no NUL before it, unless at `nul`
+  const char* nul = nullptr;
   forEachLine(piece, 1, done,
     [&](const char* at, const char* lineEnd, long number)
     {
       counts.lines = number;
-      if (std::memchr(at, '\0', static_cast<size_t>(lineEnd - at)))
+      if (!nul && lineEnd > clean)
+      {
+        // One search a stretch, not one a line: the per-line search cost as much as the count.
+        clean = std::min(pieceEnd, std::max(lineEnd, at + nulStretch));
+        nul = static_cast<const char*>(std::memchr(at, '\0', static_cast<size_t>(clean - at)));
+      }
+      if (nul && nul < lineEnd)
       {
         result.nulLine = number;
         return false;
