@@ -16,6 +16,10 @@ lablight_add_test_program(test_obj_pieces test_obj_pieces.cxx)
 target_include_directories(test_obj_pieces PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)
 add_test(NAME test_obj_pieces COMMAND test_obj_pieces)
 
+lablight_add_test_program(test_obj_numbers test_obj_numbers.cxx)
+target_include_directories(test_obj_numbers PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)
+add_test(NAME test_obj_numbers COMMAND test_obj_numbers)
+
 lablight_add_test_program(test_obj_hostile test_obj_hostile.cxx)
 target_link_libraries(test_obj_hostile PRIVATE LabImportSummary)
 add_test(NAME test_obj_hostile COMMAND test_obj_hostile)

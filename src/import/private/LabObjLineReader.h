@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -67,6 +68,10 @@ public:
   bool number(float& value, std::string_view& bad)
   {
     const std::string_view text = this->word();
+    if (shortDecimal(text, value))
+    {
+      return true;
+    }
     const char* first = text.data();
     const char* last = first + text.size();
     if (first != last && *first == '+' && last - first > 1 && first[1] != '-')
@@ -114,6 +119,49 @@ public:
   }
 
 private:
+  /// The form exporters write ("-0.123456"): an optional '-', at most 7 digits, at most one
+  /// '.', no exponent. Exact, the value from_chars gives: the digits (below 2^24) and 10^k
+  /// (k <= 7) are floats exactly, so their one division rounds once, correctly.
+  /// False, leaving `value`, for any other word (from_chars reads it).
+  static bool shortDecimal(std::string_view text, float& value)
+  {
+    static constexpr float powersOfTen[] = { 1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f };
+    const char* p = text.data();
+    const char* last = p + text.size();
+    const bool negative = p != last && *p == '-';
+    p += negative;
+    std::uint32_t digits = 0;
+    int count = 0;
+    int decimals = -1; // digits after the '.'; -1 before one
+    for (; p != last; ++p)
+    {
+      if (*p >= '0' && *p <= '9')
+      {
+        digits = digits * 10 + static_cast<std::uint32_t>(*p - '0');
+        decimals += decimals >= 0;
+        if (++count > 7)
+        {
+          return false;
+        }
+      }
+      else if (*p != '.' || decimals >= 0)
+      {
+        return false;
+      }
+      else
+      {
+        decimals = 0;
+      }
+    }
+    if (count == 0)
+    {
+      return false;
+    }
+    const float magnitude = static_cast<float>(digits) / powersOfTen[decimals > 0 ? decimals : 0];
+    value = negative ? -magnitude : magnitude;
+    return true;
+  }
+
   /// A number too small for a float (SketchUp writes `vt 0.5 -2.07453e-048`), which
   /// from_chars refuses: read as strtof does, 0 or the nearest denormal (in the C locale,
   /// whatever the program's). Too large stays refused.
