@@ -8,7 +8,7 @@ endfunction()
 
 lablight_add_benchmark(bench_backends bench_backends.cxx)
 
-# python3 bench/make_bench_obj.py build/bench/grid.obj && build/bin/bench_obj_import build/bench/grid.obj
+# bench/import_curve.sh (the curve), or python3 bench/make_bench_obj.py build/bench/grid.obj && build/bin/bench_obj_import build/bench/grid.obj
 lablight_add_benchmark(bench_obj_import bench_obj_import.cxx)
 
 # run with DISPLAY unset; it renders on EGL
@@ -19,3 +19,9 @@ lablight_add_benchmark(bench_beyond_lab bench_beyond_lab.cxx)
 lablight_add_benchmark(bench_memory bench_memory.cxx)
 target_link_libraries(bench_memory PRIVATE LabLightApp)
 target_compile_definitions(bench_memory PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The import curve's smoke run (tiny files, untimed): its CSV is checked, not its times.
+add_test(NAME bench_import_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_curve.sh --smoke
+  ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+set_tests_properties(bench_import_smoke PROPERTIES LABELS bench-smoke
+  ENVIRONMENT "LABLIGHT_BIN=$<TARGET_FILE_DIR:bench_obj_import>")

@@ -1,59 +1,95 @@
-// Import time and peak memory of vtkLabOBJImporter against VTK's vtkOBJImporter on one
-// OBJ file (make_bench_obj.py), alternating. Each import runs in a child process, so
-// that its peak resident memory (wait4's ru_maxrss) is its own.
+// Import time and peak memory of vtkLabOBJImporter against VTK's vtkOBJImporter on OBJ
+// files (make_bench_obj.py; import_curve.sh runs the curve), alternating in one run.
+// Each import runs in a child process, so that its peak resident memory (wait4's
+// ru_maxrss) is its own; an empty child gives the memory every child starts with.
 #include "vtkLabOBJImporter.h"
 
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkMapper.h>
 #include <vtkNew.h>
 #include <vtkOBJImporter.h>
+#include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-
-#include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
 
 namespace
 {
-std::string model;
-
-/// Seconds the import took in a child process, and that child's peak RSS in MiB.
+/// What a child found: the import's seconds (-1: it failed), the triangles and the
+/// textured actors it made, and (from the parent) the child's peak RSS in MiB.
 struct Measured
 {
   double seconds = -1;
+  long triangles = 0;
+  long texturedActors = 0;
   double peakMiB = 0;
 };
 
-template <typename Importer>
-double importOnce()
+enum class Importer
+{
+  Ours,
+  Vtk,
+  None // an empty child: the baseline of the peaks
+};
+
+const char* nameOf(Importer importer)
+{
+  return importer == Importer::Ours ? "vtkLabOBJImporter" : importer == Importer::Vtk ? "vtkOBJImporter" : "none";
+}
+
+template <typename T>
+Measured importOnce(const std::string& model)
 {
   vtkNew<vtkRenderer> renderer;
-  vtkNew<Importer> importer;
+  vtkNew<T> importer;
   importer->SetFileName(model.c_str());
-  if constexpr (std::is_same_v<Importer, vtkOBJImporter>)
+  if constexpr (std::is_same_v<T, vtkOBJImporter>)
   {
     // It does not read mtllib: it is told the MTL and the texture folder.
-    const std::string mtl = std::filesystem::path(model).replace_extension(".mtl").string();
+    const std::string mtl = fs::path(model).replace_extension(".mtl").string();
     importer->SetFileNameMTL(mtl.c_str());
-    importer->SetTexturePath(std::filesystem::path(model).parent_path().c_str());
+    importer->SetTexturePath(fs::path(model).parent_path().c_str());
   }
   vtkNew<vtkRenderWindow> window; // never rendered: the importers only add actors
   window->AddRenderer(renderer);
   importer->SetRenderWindow(window);
   const auto start = std::chrono::steady_clock::now();
   importer->Update();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return renderer->GetActors()->GetNumberOfItems() > 0 ? seconds : -1;
+  Measured measured;
+  measured.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  while (vtkActor* actor = actors->GetNextActor())
+  {
+    if (auto* mesh = vtkPolyData::SafeDownCast(actor->GetMapper() ? actor->GetMapper()->GetInput() : nullptr))
+    {
+      measured.triangles += mesh->GetNumberOfPolys();
+    }
+    measured.texturedActors += actor->GetTexture() != nullptr;
+  }
+  if (measured.triangles == 0)
+  {
+    measured.seconds = -1;
+  }
+  return measured;
 }
 
-template <typename Importer>
-Measured inChild()
+Measured inChild(Importer importer, const std::string& model)
 {
   int pipeFds[2];
   if (pipe(pipeFds) != 0)
@@ -64,15 +100,20 @@ Measured inChild()
   if (child == 0)
   {
     close(pipeFds[0]);
-    const double seconds = importOnce<Importer>();
-    (void)!write(pipeFds[1], &seconds, sizeof seconds);
+    Measured measured;
+    measured.seconds = 0;
+    if (importer != Importer::None)
+    {
+      measured = importer == Importer::Ours ? importOnce<vtkLabOBJImporter>(model) : importOnce<vtkOBJImporter>(model);
+    }
+    (void)!write(pipeFds[1], &measured, sizeof measured);
     _exit(0); // skips freeing everything: teardown is not part of the import
   }
   close(pipeFds[1]);
   Measured measured;
-  if (read(pipeFds[0], &measured.seconds, sizeof measured.seconds) != sizeof measured.seconds)
+  if (read(pipeFds[0], &measured, sizeof measured) != sizeof measured)
   {
-    measured.seconds = -1;
+    measured = Measured();
   }
   close(pipeFds[0]);
   int status = 0;
@@ -82,45 +123,121 @@ Measured inChild()
   return measured;
 }
 
-template <typename Importer>
-void importBenchmark(benchmark::State& state)
+double median(std::vector<double> values)
 {
-  for (auto _ : state)
-  {
-    const Measured measured = inChild<Importer>();
-    if (measured.seconds < 0)
-    {
-      state.SkipWithError("the import failed or added no actor");
-      return;
-    }
-    state.SetIterationTime(measured.seconds);
-    state.counters["peak_MiB"] = measured.peakMiB;
-  }
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n == 0 ? 0 : n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+}
+
+int usage()
+{
+  std::cerr << "usage: bench_obj_import [--runs N] [--csv FILE] [--runs-csv FILE] FILE.obj...\n"
+               "  (python3 bench/make_bench_obj.py FILE.obj [SIDE]; bench/import_curve.sh runs the curve)\n";
+  return 2;
 }
 }
 
 int main(int argc, char** argv)
 {
-  benchmark::Initialize(&argc, argv);
-  if (argc != 2)
+  int runs = 5;
+  std::string summaryCsv;
+  std::string runsCsv;
+  std::vector<std::string> models;
+  for (int i = 1; i < argc; ++i)
   {
-    std::cerr << "usage: bench_obj_import [benchmark options] FILE.obj (python3 bench/make_bench_obj.py FILE.obj)\n";
-    return 2;
+    const std::string arg = argv[i];
+    if ((arg == "--runs" || arg == "--csv" || arg == "--runs-csv") && i + 1 < argc)
+    {
+      const std::string value = argv[++i];
+      if (arg == "--runs")
+      {
+        runs = std::max(1, std::atoi(value.c_str()));
+      }
+      else
+      {
+        (arg == "--csv" ? summaryCsv : runsCsv) = value;
+      }
+    }
+    else if (!arg.empty() && arg[0] != '-')
+    {
+      models.push_back(arg);
+    }
+    else
+    {
+      return usage();
+    }
   }
-  model = argv[1];
-  for (int round = 1; round <= 3; ++round) // alternating, so that drift hits both alike
+  if (models.empty())
   {
-    const std::string suffix = "/round:" + std::to_string(round);
-    benchmark::RegisterBenchmark(("vtkLabOBJImporter" + suffix).c_str(), importBenchmark<vtkLabOBJImporter>)
-      ->UseManualTime()
-      ->Iterations(1)
-      ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("vtkOBJImporter" + suffix).c_str(), importBenchmark<vtkOBJImporter>)
-      ->UseManualTime()
-      ->Iterations(1)
-      ->Unit(benchmark::kMillisecond);
+    return usage();
   }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  std::ofstream summary;
+  std::ofstream everyRun;
+  if (!summaryCsv.empty())
+  {
+    summary.open(summaryCsv);
+    summary << "file,bytes,triangles,importer,runs,median_s,min_s,max_s,median_peak_mib,baseline_mib\n";
+  }
+  if (!runsCsv.empty())
+  {
+    everyRun.open(runsCsv);
+    everyRun << "file,bytes,importer,run,seconds,peak_mib,triangles,textured_actors\n";
+  }
+  const double baseline = inChild(Importer::None, "").peakMiB;
+  std::cout << "every child starts at " << std::fixed << std::setprecision(1) << baseline << " MiB (an empty child)\n";
+  std::cout << "file                        bytes     triangles  vtkLabOBJImporter      vtkOBJImporter         ratio\n";
+  bool failed = false;
+  for (const std::string& model : models)
+  {
+    const auto bytes = static_cast<long long>(fs::file_size(model));
+    std::vector<Measured> measured[2];
+    for (int run = 1; run <= runs; ++run) // alternating, so that drift hits both alike
+    {
+      for (const Importer importer : { Importer::Ours, Importer::Vtk })
+      {
+        const Measured m = inChild(importer, model);
+        measured[importer == Importer::Vtk].push_back(m);
+        if (everyRun.is_open())
+        {
+          everyRun << model << "," << bytes << "," << nameOf(importer) << "," << run << "," << m.seconds << ","
+                   << m.peakMiB << "," << m.triangles << "," << m.texturedActors << "\n";
+        }
+        if (m.seconds < 0 || m.triangles != measured[0].front().triangles)
+        {
+          std::cerr << model << ": " << nameOf(importer) << " failed, or its triangles differ (" << m.triangles
+                    << ")\n";
+          failed = true;
+        }
+      }
+    }
+    double medians[2];
+    double peaks[2];
+    for (int k = 0; k < 2; ++k)
+    {
+      std::vector<double> seconds;
+      std::vector<double> peak;
+      for (const Measured& m : measured[k])
+      {
+        seconds.push_back(m.seconds);
+        peak.push_back(m.peakMiB);
+      }
+      medians[k] = median(seconds);
+      peaks[k] = median(peak);
+      if (summary.is_open())
+      {
+        summary << model << "," << bytes << "," << measured[0].front().triangles << ","
+                << nameOf(k ? Importer::Vtk : Importer::Ours) << "," << runs << "," << medians[k] << ","
+                << *std::min_element(seconds.begin(), seconds.end()) << ","
+                << *std::max_element(seconds.begin(), seconds.end()) << "," << peaks[k] << "," << baseline << "\n";
+      }
+    }
+    std::cout << std::left << std::setw(24) << fs::path(model).filename().string() << std::right << std::setw(11)
+              << bytes << std::setw(12) << measured[0].front().triangles << std::setprecision(3) << std::setw(9)
+              << medians[0] << " s " << std::setprecision(1) << std::setw(6) << peaks[0] << " MiB"
+              << std::setprecision(3) << std::setw(9) << medians[1] << " s " << std::setprecision(1) << std::setw(6)
+              << peaks[1] << " MiB" << std::setprecision(2) << std::setw(8) << medians[1] / medians[0] << "x\n";
+  }
+  std::cout << "(medians of " << runs << " alternating runs; peaks are each child's whole peak RSS)\n";
+  return failed ? 1 : 0;
 }
