@@ -54,12 +54,17 @@ public:
   std::string_view word()
   {
     this->skipBlanks();
+    // Locals: a char may alias this->At, which was stored at every step (a quarter of
+    // the f lines' parse in perf annotate).
     const char* start = this->At;
-    while (this->At != this->End && !isBlank(*this->At))
+    const char* at = start;
+    const char* end = this->End;
+    while (at != end && !isBlank(*at))
     {
-      ++this->At;
+      ++at;
     }
-    return { start, static_cast<size_t>(this->At - start) };
+    this->At = at;
+    return { start, static_cast<size_t>(at - start) };
   }
 
   std::string_view rest() { return trimmed({ this->At, static_cast<size_t>(this->End - this->At) }); }
@@ -204,10 +209,13 @@ private:
 
   void skipBlanks()
   {
-    while (this->At != this->End && isBlank(*this->At))
+    const char* at = this->At;
+    const char* end = this->End;
+    while (at != end && isBlank(*at))
     {
-      ++this->At;
+      ++at;
     }
+    this->At = at;
   }
 
   const char* At;
