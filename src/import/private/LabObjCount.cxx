@@ -15,6 +15,21 @@ namespace
 {
 /// Bytes searched for a NUL at a time: small enough to stay in the cache for the count.
 constexpr std::ptrdiff_t nulStretch = 64 << 10;
+
+/// How many words LineReader reads in `text`, with no branch per character: word ends
+/// were mispredicted (two thirds of the count's samples in perf annotate).
+size_t wordsIn(std::string_view text)
+{
+  size_t words = 0;
+  bool afterBlank = true;
+  for (const char c : text)
+  {
+    const bool blank = isBlank(c);
+    words += afterBlank & !blank;
+    afterBlank = blank;
+  }
+  return words;
+}
 }
 
 Counts& Counts::operator+=(const Counts& other)
@@ -96,11 +111,7 @@ PieceCount count(std::string_view piece, const TextDone& done)
       else if (keyword == "f" || keyword == "l" || keyword == "p")
       {
         ++counts.elements;
-        while (!in.atEnd())
-        {
-          in.word();
-          ++counts.corners;
-        }
+        counts.corners += wordsIn(in.rest());
       }
       else if (keyword == "usemtl")
       {

@@ -13,9 +13,12 @@
 
 namespace lablight::obj
 {
+/// ' ', '\t', '\r', '\f' or '\v'; with no branch, so that loops counting words have none.
 inline bool isBlank(char c)
 {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+  constexpr std::uint64_t blanks = 1ull << ' ' | 1ull << '\t' | 1ull << '\r' | 1ull << '\f' | 1ull << '\v';
+  const auto byte = static_cast<unsigned char>(c);
+  return (byte < 64) & static_cast<bool>(blanks >> (byte & 63) & 1);
 }
 
 inline std::string_view trimmed(std::string_view text)
