@@ -27,6 +27,10 @@ namespace
 // or one per flat face (from the lowest value up: elements are fewer than 2^32).
 constexpr std::int64_t noNormal = -1;
 
+/// Fewer corners are built on the calling thread: TBB's threads cost more than they save
+/// on a small file (see LabObjParse.cxx's minimumPiece).
+constexpr size_t minimumCornersInParallel = 1 << 20;
+
 std::int64_t normalKey(const Corner& corner, ElementKind kind, std::uint32_t smoothing, size_t element)
 {
   if (corner.normal >= 0)
@@ -394,15 +398,20 @@ private:
 std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data)
 {
   std::vector<vtkSmartPointer<vtkPolyData>> meshes(data.materialNames.size());
-  // One material per task (grain 1): their sizes differ too much to split evenly.
-  vtkSMPTools::For(0, static_cast<vtkIdType>(meshes.size()), 1,
-    [&](vtkIdType first, vtkIdType last)
+  const auto build = [&](vtkIdType first, vtkIdType last)
+  {
+    for (vtkIdType m = first; m < last; ++m)
     {
-      for (vtkIdType m = first; m < last; ++m)
-      {
-        meshes[m] = MeshBuilder(data).build(static_cast<std::int32_t>(m));
-      }
-    });
+      meshes[m] = MeshBuilder(data).build(static_cast<std::int32_t>(m));
+    }
+  };
+  if (data.corners.size() < minimumCornersInParallel)
+  {
+    build(0, static_cast<vtkIdType>(meshes.size())); // no thread pool started for it
+    return meshes;
+  }
+  // One material per task (grain 1): their sizes differ too much to split evenly.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(meshes.size()), 1, build);
   return meshes;
 }
 

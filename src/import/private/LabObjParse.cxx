@@ -15,6 +15,11 @@ namespace
 template <typename Work>
 void forEachPiece(size_t n, const Work& work)
 {
+  if (n == 1)
+  {
+    work(0); // no thread pool started for it
+    return;
+  }
   vtkSMPTools::For(0, static_cast<vtkIdType>(n), 1,
     [&work](vtkIdType first, vtkIdType last)
     {
@@ -23,6 +28,22 @@ void forEachPiece(size_t n, const Work& work)
         work(static_cast<size_t>(k));
       }
     });
+}
+
+/// The smallest piece given a thread of its own: TBB's threads, once started, cost more
+/// than they save on a small file (100k triangles, 9.5 MB: 30.2 MiB peak with them, 26.3
+/// without them and the meshes' threads, and as fast under load).
+constexpr size_t minimumPiece = 16 << 20;
+
+/// One piece per thread vtkSMPTools runs, each of at least minimumPiece bytes.
+size_t numberOfPieces(size_t bytes)
+{
+  if (bytes < 2 * minimumPiece)
+  {
+    return 1; // not even asking for the threads, which would start them
+  }
+  const size_t threads = static_cast<size_t>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
+  return std::min(threads, bytes / minimumPiece);
 }
 
 /// Text that is not 8-bit OBJ at all: UTF-16 (binary is found by the count).
@@ -68,8 +89,7 @@ ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const ParseOpt
   {
     text.remove_prefix(3); // a UTF-8 byte order mark
   }
-  const size_t perThread = static_cast<size_t>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
-  const size_t n = std::min(options.pieces > 0 ? options.pieces : perThread, text.size());
+  const size_t n = std::min(options.pieces > 0 ? options.pieces : numberOfPieces(text.size()), text.size());
   const TextDone& done = options.done;
   const std::vector<std::string_view> pieces = cutIntoPieces(text, n);
   std::vector<PieceCount> counted(n);

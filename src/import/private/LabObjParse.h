@@ -14,7 +14,8 @@ namespace lablight::obj
 {
 struct ParseOptions
 {
-  /// How many pieces the text is cut into; 0: one per thread vtkSMPTools runs.
+  /// How many pieces the text is cut into; 0: one per thread vtkSMPTools runs, each of
+  /// at least 16 MiB (a smaller text is one piece, parsed on the calling thread).
   size_t pieces = 0;
   /// Hears of the text already parsed, so that its pages can be dropped.
   TextDone done;
