@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -30,11 +31,13 @@ namespace fs = std::filesystem;
 
 namespace
 {
-/// What a child found: the import's seconds (-1: it failed), the triangles and the
+/// What a child found: the import's seconds (-1: it failed) and CPU seconds (all its
+/// threads: a figure that load from other jobs changes less), the triangles and the
 /// textured actors it made, and (from the parent) the child's peak RSS in MiB.
 struct Measured
 {
   double seconds = -1;
+  double cpuSeconds = 0;
   long triangles = 0;
   long texturedActors = 0;
   double peakMiB = 0;
@@ -50,6 +53,13 @@ enum class Importer
 const char* nameOf(Importer importer)
 {
   return importer == Importer::Ours ? "vtkLabOBJImporter" : importer == Importer::Vtk ? "vtkOBJImporter" : "none";
+}
+
+double processCpuSeconds()
+{
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 template <typename T>
@@ -69,8 +79,10 @@ Measured importOnce(const std::string& model)
   window->AddRenderer(renderer);
   importer->SetRenderWindow(window);
   const auto start = std::chrono::steady_clock::now();
+  const double cpuStart = processCpuSeconds();
   importer->Update();
   Measured measured;
+  measured.cpuSeconds = processCpuSeconds() - cpuStart;
   measured.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   vtkActorCollection* actors = renderer->GetActors();
   actors->InitTraversal();
@@ -177,16 +189,17 @@ int main(int argc, char** argv)
   if (!summaryCsv.empty())
   {
     summary.open(summaryCsv);
-    summary << "file,bytes,triangles,importer,runs,median_s,min_s,max_s,median_peak_mib,baseline_mib\n";
+    summary << "file,bytes,triangles,importer,runs,median_s,min_s,max_s,median_cpu_s,median_peak_mib,baseline_mib\n";
   }
   if (!runsCsv.empty())
   {
     everyRun.open(runsCsv);
-    everyRun << "file,bytes,importer,run,seconds,peak_mib,triangles,textured_actors\n";
+    everyRun << "file,bytes,importer,run,seconds,cpu_s,peak_mib,triangles,textured_actors\n";
   }
   const double baseline = inChild(Importer::None, "").peakMiB;
   std::cout << "every child starts at " << std::fixed << std::setprecision(1) << baseline << " MiB (an empty child)\n";
-  std::cout << "file                        bytes     triangles  vtkLabOBJImporter      vtkOBJImporter         ratio\n";
+  std::cout << "file                        bytes   triangles  vtkLabOBJImporter (CPU)        vtkOBJImporter (CPU)       "
+               "ratio (CPU)\n";
   bool failed = false;
   for (const std::string& model : models)
   {
@@ -201,7 +214,7 @@ int main(int argc, char** argv)
         if (everyRun.is_open())
         {
           everyRun << model << "," << bytes << "," << nameOf(importer) << "," << run << "," << m.seconds << ","
-                   << m.peakMiB << "," << m.triangles << "," << m.texturedActors << "\n";
+                   << m.cpuSeconds << "," << m.peakMiB << "," << m.triangles << "," << m.texturedActors << "\n";
         }
         if (m.seconds < 0 || m.triangles != measured[0].front().triangles)
         {
@@ -212,31 +225,38 @@ int main(int argc, char** argv)
       }
     }
     double medians[2];
+    double cpu[2];
     double peaks[2];
     for (int k = 0; k < 2; ++k)
     {
       std::vector<double> seconds;
+      std::vector<double> cpuSeconds;
       std::vector<double> peak;
       for (const Measured& m : measured[k])
       {
         seconds.push_back(m.seconds);
+        cpuSeconds.push_back(m.cpuSeconds);
         peak.push_back(m.peakMiB);
       }
       medians[k] = median(seconds);
+      cpu[k] = median(cpuSeconds);
       peaks[k] = median(peak);
       if (summary.is_open())
       {
         summary << model << "," << bytes << "," << measured[0].front().triangles << ","
                 << nameOf(k ? Importer::Vtk : Importer::Ours) << "," << runs << "," << medians[k] << ","
                 << *std::min_element(seconds.begin(), seconds.end()) << ","
-                << *std::max_element(seconds.begin(), seconds.end()) << "," << peaks[k] << "," << baseline << "\n";
+                << *std::max_element(seconds.begin(), seconds.end()) << "," << cpu[k] << "," << peaks[k] << "," << baseline << "\n";
       }
     }
-    std::cout << std::left << std::setw(24) << fs::path(model).filename().string() << std::right << std::setw(11)
-              << bytes << std::setw(12) << measured[0].front().triangles << std::setprecision(3) << std::setw(9)
-              << medians[0] << " s " << std::setprecision(1) << std::setw(6) << peaks[0] << " MiB"
-              << std::setprecision(3) << std::setw(9) << medians[1] << " s " << std::setprecision(1) << std::setw(6)
-              << peaks[1] << " MiB" << std::setprecision(2) << std::setw(8) << medians[1] / medians[0] << "x\n";
+    std::cout << std::left << std::setw(22) << fs::path(model).filename().string() << std::right << std::setw(11)
+              << bytes << std::setw(12) << measured[0].front().triangles;
+    for (int k = 0; k < 2; ++k)
+    {
+      std::cout << std::setprecision(3) << std::setw(8) << medians[k] << " s (" << std::setw(6) << cpu[k] << ") "
+                << std::setprecision(1) << std::setw(6) << peaks[k] << " MiB";
+    }
+    std::cout << std::setprecision(2) << std::setw(7) << medians[1] / medians[0] << "x (" << cpu[1] / cpu[0] << "x)\n";
   }
   std::cout << "(medians of " << runs << " alternating runs; peaks are each child's whole peak RSS)\n";
   return failed ? 1 : 0;

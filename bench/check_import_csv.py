@@ -15,7 +15,7 @@ def main():
     got = [(int(row["triangles"]), row["importer"]) for row in rows]
     assert got == expected, f"{summary}: rows {got}, expected {expected}"
     for row in rows:
-        for key in ["bytes", "median_s", "min_s", "max_s", "median_peak_mib", "baseline_mib"]:
+        for key in ["bytes", "median_s", "min_s", "max_s", "median_cpu_s", "median_peak_mib", "baseline_mib"]:
             assert float(row[key]) > 0, f"{summary}: {row['file']} {row['importer']}: {key} is {row[key]}"
         assert float(row["min_s"]) <= float(row["median_s"]) <= float(row["max_s"]), f"{summary}: {row}"
     for row in csv.DictReader(open(runs)):
