@@ -1,9 +1,11 @@
 // libFuzzer target: the OBJ parser, lablight::obj::parseObj, on the fuzzed bytes as OBJ
 // text, with the invariants its callers rely on checked on what it returns.
+#include "LabObjCount.h"
 #include "LabObjParse.h"
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace
 {
@@ -64,12 +66,33 @@ void check(const ObjData& obj)
   }
   require(obj.materialLines.size() == obj.materialNames.size(), "one line per material name");
 }
+
+// The count through copies a window at a time (as of a mapped file) counts what the text does.
+void checkWindowedCount(std::string_view text)
+{
+  const lablight::obj::TextReader read = [](const char* at, std::size_t bytes, char* into)
+  {
+    std::memcpy(into, at, bytes);
+    return bytes;
+  };
+  const auto direct = lablight::obj::count(text, nullptr);
+  const auto windowed = lablight::obj::count(text, nullptr, read, 1 + text.size() % 61);
+  const auto& a = direct.counts;
+  const auto& b = windowed.counts;
+  require(a.positions == b.positions && a.texcoords == b.texcoords && a.normals == b.normals &&
+      a.elements == b.elements && a.corners == b.corners && a.lines == b.lines && direct.nulLine == windowed.nulLine,
+    "the windowed count is the text's count");
+  require(direct.state.material == windowed.state.material && direct.state.object == windowed.state.object &&
+      direct.state.group == windowed.state.group && direct.state.smoothing == windowed.state.smoothing,
+    "the windowed count's state is the text's");
+}
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   Diagnostics diagnostics;
   diagnostics.setFile("fuzz.obj");
+  checkWindowedCount(std::string_view(reinterpret_cast<const char*>(data), size));
   const ObjData obj = parse(std::string_view(reinterpret_cast<const char*>(data), size), diagnostics);
   if (!diagnostics.failed())
   {

@@ -61,6 +61,7 @@ void importModel(const fs::path& model, const char* fileNameMTL, const char* tex
     }
     ParseOptions options;
     options.done = [&file](const char* begin, const char* end) { file.release(begin, end); };
+    options.read = [&file](const char* at, size_t bytes, char* into) { return file.read(at, bytes, into); };
     data = parseObj(file.text(), report, options);
   }
   if (report.failed())

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -313,4 +316,54 @@ TEST(ObjPieces, ANulByteIsNamedByItsLineWhereverItLies)
     }
   }
   EXPECT_EQ(parse(clean, 2).report.errorLine(), "");
+}
+
+// The count reads a mapped file's text through copies, a window at a time: windows of any
+// size, lines longer than a window, a NUL byte and names on a window's edge, and reads
+// that fail part way, count what the text itself counts.
+TEST(ObjPieces, CountingCopiesInWindowsCountsWhatTheTextCounts)
+{
+  std::string text = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\nusemtl wood\n"
+                     "o crate\ng lid\ns 1\nf 1/1/1 2/1/1 3/1/1\nf 1 2 3 " +
+    std::string(300, '1') + "\nl 1 2\n# the end, no line end";
+  const auto sameCount = [](const PieceCount& got, const PieceCount& want)
+  {
+    const auto name = [](const std::optional<std::string_view>& v) { return v ? "'" + std::string(*v) + "'" : "none"; };
+    return std::tie(got.counts.positions, got.counts.texcoords, got.counts.normals, got.counts.elements,
+             got.counts.corners, got.counts.lines, got.nulLine) == std::tie(want.counts.positions,
+             want.counts.texcoords, want.counts.normals, want.counts.elements, want.counts.corners,
+             want.counts.lines, want.nulLine) &&
+      name(got.state.material) == name(want.state.material) && name(got.state.object) == name(want.state.object) &&
+      name(got.state.group) == name(want.state.group) && name(got.state.smoothing) == name(want.state.smoothing);
+  };
+  for (const bool withNul : { false, true })
+  {
+    std::string piece = text;
+    if (withNul)
+    {
+      piece[piece.find("v 1 1")] = '\0';
+    }
+    const PieceCount want = count(piece, nullptr);
+    ASSERT_EQ(want.nulLine, withNul ? 4 : 0);
+    for (size_t window = 1; window <= piece.size() + 1; ++window)
+    {
+      for (const size_t failAt : { size_t(0), size_t(7), piece.size() })
+      {
+        SCOPED_TRACE("window " + std::to_string(window) + ", reads fail from byte " + std::to_string(failAt));
+        const TextReader read = [&](const char* at, size_t bytes, char* into)
+        {
+          const size_t offset = static_cast<size_t>(at - piece.data());
+          const size_t copied = offset >= failAt ? 0 : std::min(bytes, failAt - offset);
+          std::memcpy(into, at, copied);
+          return copied;
+        };
+        const PieceCount got = count(piece, nullptr, read, window);
+        ASSERT_TRUE(sameCount(got, want));
+        if (got.state.material)
+        {
+          EXPECT_EQ(got.state.material->data(), piece.data() + piece.find("wood")); // a name in the text, not the copy
+        }
+      }
+    }
+  }
 }

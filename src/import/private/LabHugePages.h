@@ -35,6 +35,44 @@ inline void* allocateHugePages(std::size_t bytes)
   return memory;
 }
 
+/// A scratch buffer of its own mapping, in huge pages: not from the allocator, since
+/// glibc, once such a block is freed, keeps every smaller later block in its heap (its
+/// mmap threshold rises), which raised the import's peak by 6 MiB.
+class ScratchBuffer
+{
+public:
+  explicit ScratchBuffer(std::size_t bytes)
+    : Size(bytes)
+  {
+    void* memory = bytes ? mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0) : nullptr;
+    if (memory == MAP_FAILED)
+    {
+      throw std::bad_alloc();
+    }
+    this->Data = static_cast<char*>(memory);
+    if (bytes)
+    {
+      madvise(memory, bytes, MADV_HUGEPAGE);
+    }
+  }
+  ~ScratchBuffer()
+  {
+    if (this->Data)
+    {
+      munmap(this->Data, this->Size);
+    }
+  }
+  ScratchBuffer(const ScratchBuffer&) = delete;
+  ScratchBuffer& operator=(const ScratchBuffer&) = delete;
+
+  char* data() const { return this->Data; }
+  std::size_t size() const { return this->Size; }
+
+private:
+  char* Data = nullptr;
+  std::size_t Size;
+};
+
 /// Gives a VTK array (its components already set) `values` uninitialised values.
 template <typename Array>
 void setNumberOfValues(Array* array, vtkIdType values)

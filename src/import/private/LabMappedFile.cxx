@@ -15,6 +15,10 @@ MappedFile::~MappedFile()
   {
     munmap(this->Data, this->Size);
   }
+  if (this->File >= 0)
+  {
+    ::close(this->File);
+  }
 }
 
 std::string MappedFile::open(const std::filesystem::path& file)
@@ -44,8 +48,27 @@ std::string MappedFile::open(const std::filesystem::path& file)
       madvise(data, size, MADV_SEQUENTIAL);
     }
   }
-  ::close(fd);
+  this->File = fd;
   return this->Data || size == 0 ? std::string() : "cannot be mapped into memory";
+}
+
+size_t MappedFile::read(const char* at, size_t bytes, char* into) const
+{
+  size_t copied = 0;
+  while (copied < bytes)
+  {
+    const ssize_t got = pread(this->File, into + copied, bytes - copied, at - this->Data + static_cast<off_t>(copied));
+    if (got < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (got <= 0)
+    {
+      break;
+    }
+    copied += static_cast<size_t>(got);
+  }
+  return copied;
 }
 
 void MappedFile::release(const char* begin, const char* end) const

@@ -1,5 +1,6 @@
-// A file mapped into memory read-only: parsed in place, with no copy, and the pages
-// already parsed handed back so that they do not add to the process's peak memory.
+// A file mapped into memory read-only: parsed in place, with no copy (counted through
+// copies read with pread), and the pages already parsed handed back so that they do not
+// add to the process's peak memory.
 #ifndef LabMappedFile_h
 #define LabMappedFile_h
 
@@ -22,10 +23,14 @@ public:
   std::string_view text() const { return { this->Data, this->Size }; }
   /// Drops the whole pages within [begin, end) from memory (read again if touched).
   void release(const char* begin, const char* end) const;
+  /// Copies `bytes` of the text at `at` into `into` without touching the mapping (pread);
+  /// returns how many it copied.
+  size_t read(const char* at, size_t bytes, char* into) const;
 
 private:
   char* Data = nullptr;
   size_t Size = 0;
+  int File = -1;
 };
 }
 

@@ -93,7 +93,7 @@ ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const ParseOpt
   const TextDone& done = options.done;
   const std::vector<std::string_view> pieces = cutIntoPieces(text, n);
   std::vector<PieceCount> counted(n);
-  forEachPiece(n, [&](size_t k) { counted[k] = count(pieces[k], done); });
+  forEachPiece(n, [&](size_t k) { counted[k] = count(pieces[k], done, options.read); });
 
   ObjData data;
   std::vector<PieceStart> starts;

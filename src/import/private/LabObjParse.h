@@ -3,6 +3,7 @@
 #ifndef LabObjParse_h
 #define LabObjParse_h
 
+#include "LabObjCount.h"
 #include "LabObjData.h"
 #include "LabObjDiagnostics.h"
 
@@ -19,6 +20,8 @@ struct ParseOptions
   size_t pieces = 0;
   /// Hears of the text already parsed, so that its pages can be dropped.
   TextDone done;
+  /// Copies of the text for the count (a mapped file's, read with pread), or none.
+  TextReader read;
 };
 
 /// Parses OBJ text; problems go to `diagnostics` (an error when the text cannot be OBJ),
