@@ -8,7 +8,7 @@ endfunction()
 
 lablight_add_benchmark(bench_backends bench_backends.cxx)
 
-# python3 bench/make_bench_obj.py build/bench/grid.obj && build/bin/bench_obj_import build/bench/grid.obj
+# bench/import_curve.sh (the curve), or python3 bench/make_bench_obj.py build/bench/grid.obj && build/bin/bench_obj_import build/bench/grid.obj
 lablight_add_benchmark(bench_obj_import bench_obj_import.cxx)
 
 # run with DISPLAY unset; it renders on EGL
@@ -30,3 +30,9 @@ target_compile_definitions(bench_scatter PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_
 # alive; the report must hold each comparison and curve (not a timed test).
 add_test(NAME bench.smoke COMMAND bash -c "'${PROJECT_SOURCE_DIR}/bench/run' --smoke '${PROJECT_BINARY_DIR}' && grep -q '^## triangles' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## shading at two resolutions' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## whole process: vtu' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## copies$' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## copies, whole process' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md'")
 set_tests_properties(bench.smoke PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" RESOURCE_LOCK xvfb)
+
+# The import curve's smoke run (tiny files, untimed): its CSV is checked, not its times.
+add_test(NAME bench_import_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/import_curve.sh --smoke
+  ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+set_tests_properties(bench_import_smoke PROPERTIES LABELS bench-smoke
+  ENVIRONMENT "LABLIGHT_BIN=$<TARGET_FILE_DIR:bench_obj_import>")

@@ -4,7 +4,7 @@
 #include "LabBatch.h"
 #include "LabBatchWorker.h"
 #include "LabError.h"
-#include "LabHugePages.h"
+#include "LabHugePageMalloc.h"
 #include "LabExitCode.h"
 #include "LabImageFile.h"
 #include "LabOSMesa.h"

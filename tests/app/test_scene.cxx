@@ -1,6 +1,6 @@
 // Scene files and --light options: what they read, and the one line each mistake gets.
 #include "LabError.h"
-#include "LabHugePages.h"
+#include "LabHugePageMalloc.h"
 #include "LabExitCode.h"
 #include "LabLightOption.h"
 #include "LabNumbers.h"

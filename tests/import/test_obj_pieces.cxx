@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -284,5 +287,83 @@ TEST(ObjPieces, AStateSaidAgainIsNoNewRunOnEitherSideOfACut)
                                                  : "g\n");
     ASSERT_EQ(got.data.runs.size(), 1u);
     EXPECT_EQ(materialOf(got.data, 2), "a");
+  }
+}
+
+// The count looks for NUL bytes a stretch (64 KiB) at a time, not line by line: the first
+// one is still named by its line, wherever it lies (the first line, a line across a stretch's
+// end, the last line) and however the text is cut.
+TEST(ObjPieces, ANulByteIsNamedByItsLineWhereverItLies)
+{
+  const std::string line = "v 0.125 0.25 0.5\n"; // 17 bytes: lines cross 64 KiB marks
+  const size_t lines = 20000;
+  std::string clean;
+  for (size_t i = 0; i < lines; ++i)
+  {
+    clean += line;
+  }
+  for (const size_t at : { size_t(0), size_t(65535), size_t(65536), size_t(65540), size_t(200000), clean.size() - 2 })
+  {
+    std::string text = clean;
+    text[at] = '\0';
+    text[at + 300 < text.size() ? at + 300 : at] = '\0'; // a second one later on: the first is named
+    const std::string expected =
+      "cut.obj: line " + std::to_string(at / line.size() + 1) + ": binary data (a NUL byte); not an OBJ text file";
+    for (const size_t pieces : { 1, 2, 7 })
+    {
+      SCOPED_TRACE("NUL at " + std::to_string(at) + ", " + std::to_string(pieces) + " pieces");
+      EXPECT_EQ(parse(text, pieces).report.errorLine(), expected);
+    }
+  }
+  EXPECT_EQ(parse(clean, 2).report.errorLine(), "");
+}
+
+// The count reads a mapped file's text through copies, a window at a time: windows of any
+// size, lines longer than a window, a NUL byte and names on a window's edge, and reads
+// that fail part way, count what the text itself counts.
+TEST(ObjPieces, CountingCopiesInWindowsCountsWhatTheTextCounts)
+{
+  std::string text = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\nusemtl wood\n"
+                     "o crate\ng lid\ns 1\nf 1/1/1 2/1/1 3/1/1\nf 1 2 3 " +
+    std::string(300, '1') + "\nl 1 2\n# the end, no line end";
+  const auto sameCount = [](const PieceCount& got, const PieceCount& want)
+  {
+    const auto name = [](const std::optional<std::string_view>& v) { return v ? "'" + std::string(*v) + "'" : "none"; };
+    return std::tie(got.counts.positions, got.counts.texcoords, got.counts.normals, got.counts.elements,
+             got.counts.corners, got.counts.lines, got.nulLine) == std::tie(want.counts.positions,
+             want.counts.texcoords, want.counts.normals, want.counts.elements, want.counts.corners,
+             want.counts.lines, want.nulLine) &&
+      name(got.state.material) == name(want.state.material) && name(got.state.object) == name(want.state.object) &&
+      name(got.state.group) == name(want.state.group) && name(got.state.smoothing) == name(want.state.smoothing);
+  };
+  for (const bool withNul : { false, true })
+  {
+    std::string piece = text;
+    if (withNul)
+    {
+      piece[piece.find("v 1 1")] = '\0';
+    }
+    const PieceCount want = count(piece, nullptr);
+    ASSERT_EQ(want.nulLine, withNul ? 4 : 0);
+    for (size_t window = 1; window <= piece.size() + 1; ++window)
+    {
+      for (const size_t failAt : { size_t(0), size_t(7), piece.size() })
+      {
+        SCOPED_TRACE("window " + std::to_string(window) + ", reads fail from byte " + std::to_string(failAt));
+        const TextReader read = [&](const char* at, size_t bytes, char* into)
+        {
+          const size_t offset = static_cast<size_t>(at - piece.data());
+          const size_t copied = offset >= failAt ? 0 : std::min(bytes, failAt - offset);
+          std::memcpy(into, at, copied);
+          return copied;
+        };
+        const PieceCount got = count(piece, nullptr, read, window);
+        ASSERT_TRUE(sameCount(got, want));
+        if (got.state.material)
+        {
+          EXPECT_EQ(got.state.material->data(), piece.data() + piece.find("wood")); // a name in the text, not the copy
+        }
+      }
+    }
   }
 }

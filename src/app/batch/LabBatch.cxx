@@ -3,7 +3,7 @@
 #include "LabBatchReport.h"
 #include "LabError.h"
 #include "LabExitCode.h"
-#include "LabHugePages.h"
+#include "LabHugePageMalloc.h"
 #include "LabManifest.h"
 #include "LabRender.h"
 

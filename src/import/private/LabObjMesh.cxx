@@ -1,5 +1,6 @@
 #include "LabObjMesh.h"
 
+#include "LabHugePages.h"
 #include "LabObjCells.h"
 #include "LabTriangulate.h"
 
@@ -25,6 +26,10 @@ namespace
 // (lines and points without vn), one per smoothing group (-3 down to -2 - (2^32 - 1)),
 // or one per flat face (from the lowest value up: elements are fewer than 2^32).
 constexpr std::int64_t noNormal = -1;
+
+/// Fewer corners are built on the calling thread: TBB's threads cost more than they save
+/// on a small file (see LabObjParse.cxx's minimumPiece).
+constexpr size_t minimumCornersInParallel = 1 << 20;
 
 std::int64_t normalKey(const Corner& corner, ElementKind kind, std::uint32_t smoothing, size_t element)
 {
@@ -58,6 +63,7 @@ public:
       [this](size_t, std::uint32_t begin, std::uint32_t end, ElementKind kind, std::int32_t)
       {
         const vtkIdType n = end - begin;
+        this->Corners += static_cast<size_t>(n);
         switch (kind)
         {
           case ElementKind::Face:
@@ -76,11 +82,12 @@ public:
     {
       return nullptr;
     }
+    this->reservePoints(std::min(this->Corners, this->Data.numberOfPositions()));
     this->TriangleCells.allocate(this->Triangles, 3 * this->Triangles);
     this->LineCells.allocate(this->Lines, this->LineIds);
     this->VertCells.allocate(this->Verts, this->Verts);
     this->CellPart->SetName(partArrayName);
-    this->CellPart->SetNumberOfValues(this->Verts + this->Lines + this->Triangles);
+    setNumberOfValues(this->CellPart.Get(), this->Verts + this->Lines + this->Triangles);
     std::int32_t* vertPart = this->CellPart->GetPointer(0);
     std::int32_t* linePart = vertPart + this->Verts;
     std::int32_t* trianglePart = linePart + this->Lines;
@@ -151,6 +158,7 @@ public:
   vtkSmartPointer<vtkPolyData> pointCloud()
   {
     const auto n = static_cast<std::int32_t>(this->Data.numberOfPositions());
+    this->reservePoints(static_cast<size_t>(n));
     this->Verts = n;
     this->VertCells.allocate(n, n);
     this->CellPart->SetName(partArrayName);
@@ -168,6 +176,16 @@ public:
   }
 
 private:
+  /// Room for the points a mesh will likely have (at most one per corner): untouched
+  /// room costs no memory, and growing them copied them (memmove in the profile).
+  void reservePoints(size_t points)
+  {
+    this->NextPoint.reserve(points);
+    this->PointCorner.reserve(points);
+    this->PointTexcoord.reserve(points);
+    this->PointNormalKey.reserve(points);
+  }
+
   template <typename Visit>
   void forEachElement(std::int32_t material, Visit visit)
   {
@@ -235,7 +253,7 @@ private:
     auto mesh = vtkSmartPointer<vtkPolyData>::New();
     vtkNew<vtkFloatArray> coordinates;
     coordinates->SetNumberOfComponents(3);
-    coordinates->SetNumberOfTuples(n);
+    setNumberOfValues(coordinates.Get(), 3 * n);
     float* xyz = coordinates->GetPointer(0);
     for (vtkIdType p = 0; p < n; ++p)
     {
@@ -278,7 +296,7 @@ private:
     auto array = vtkSmartPointer<vtkFloatArray>::New();
     array->SetName(texcoordArrayName);
     array->SetNumberOfComponents(2);
-    array->SetNumberOfTuples(static_cast<vtkIdType>(this->PointTexcoord.size()));
+    setNumberOfValues(array.Get(), 2 * static_cast<vtkIdType>(this->PointTexcoord.size()));
     float* uv = array->GetPointer(0);
     for (const std::int32_t t : this->PointTexcoord)
     {
@@ -296,7 +314,7 @@ private:
     array->SetName("Normals");
     array->SetNumberOfComponents(3);
     const auto n = static_cast<vtkIdType>(this->PointNormalKey.size());
-    array->SetNumberOfTuples(n);
+    setNumberOfValues(array.Get(), 3 * n);
     float* out = array->GetPointer(0);
     std::fill(out, out + 3 * n, 0.0f);
     const std::int32_t* id = this->TriangleCells.connectivity->GetPointer(0);
@@ -345,7 +363,7 @@ private:
     auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
     array->SetName(colourArrayName);
     array->SetNumberOfComponents(3);
-    array->SetNumberOfTuples(static_cast<vtkIdType>(this->PointCorner.size()));
+    setNumberOfValues(array.Get(), 3 * static_cast<vtkIdType>(this->PointCorner.size()));
     unsigned char* rgb = array->GetPointer(0);
     for (size_t p = 0; p < this->PointCorner.size(); ++p)
     {
@@ -359,12 +377,13 @@ private:
   }
 
   const ObjData& Data;
-  std::vector<std::int32_t> FirstPoint;  // per position: the last point made from it
-  std::vector<std::int32_t> NextPoint;   // the point made before it from its position
-  std::vector<std::int32_t> PointCorner; // the corner a point copies; -1 - v for a bare position
-  std::vector<std::int32_t> PointTexcoord;
-  std::vector<std::int64_t> PointNormalKey;
+  Buffer<std::int32_t> FirstPoint;  // per position: the last point made from it
+  Buffer<std::int32_t> NextPoint;   // the point made before it from its position
+  Buffer<std::int32_t> PointCorner; // the corner a point copies; -1 - v for a bare position
+  Buffer<std::int32_t> PointTexcoord;
+  Buffer<std::int64_t> PointNormalKey;
   std::uint32_t Smoothing = 0;
+  size_t Corners = 0;
   vtkIdType Triangles = 0;
   vtkIdType Lines = 0;
   vtkIdType LineIds = 0;
@@ -379,15 +398,20 @@ private:
 std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data)
 {
   std::vector<vtkSmartPointer<vtkPolyData>> meshes(data.materialNames.size());
-  // One material per task (grain 1): their sizes differ too much to split evenly.
-  vtkSMPTools::For(0, static_cast<vtkIdType>(meshes.size()), 1,
-    [&](vtkIdType first, vtkIdType last)
+  const auto build = [&](vtkIdType first, vtkIdType last)
+  {
+    for (vtkIdType m = first; m < last; ++m)
     {
-      for (vtkIdType m = first; m < last; ++m)
-      {
-        meshes[m] = MeshBuilder(data).build(static_cast<std::int32_t>(m));
-      }
-    });
+      meshes[m] = MeshBuilder(data).build(static_cast<std::int32_t>(m));
+    }
+  };
+  if (data.corners.size() < minimumCornersInParallel)
+  {
+    build(0, static_cast<vtkIdType>(meshes.size())); // no thread pool started for it
+    return meshes;
+  }
+  // One material per task (grain 1): their sizes differ too much to split evenly.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(meshes.size()), 1, build);
   return meshes;
 }
 

@@ -3,6 +3,7 @@
 #ifndef LabObjParse_h
 #define LabObjParse_h
 
+#include "LabObjCount.h"
 #include "LabObjData.h"
 #include "LabObjDiagnostics.h"
 
@@ -14,10 +15,13 @@ namespace lablight::obj
 {
 struct ParseOptions
 {
-  /// How many pieces the text is cut into; 0: one per thread vtkSMPTools runs.
+  /// How many pieces the text is cut into; 0: one per thread vtkSMPTools runs, each of
+  /// at least 16 MiB (a smaller text is one piece, parsed on the calling thread).
   size_t pieces = 0;
   /// Hears of the text already parsed, so that its pages can be dropped.
   TextDone done;
+  /// Copies of the text for the count (a mapped file's, read with pread), or none.
+  TextReader read;
 };
 
 /// Parses OBJ text; problems go to `diagnostics` (an error when the text cannot be OBJ),

@@ -1,4 +1,4 @@
-#include "LabHugePages.h"
+#include "LabHugePageMalloc.h"
 
 #include <unistd.h>
 

@@ -3,8 +3,8 @@
 // benchmark half of lablight's user time. glibc takes this setting (the GLIBC_TUNABLES
 // glibc.malloc.hugetlb=1) only when a process starts, so lablight starts itself again
 // with it for large inputs.
-#ifndef LabHugePages_h
-#define LabHugePages_h
+#ifndef LabHugePageMalloc_h
+#define LabHugePageMalloc_h
 
 #include <cstdint>
 
