@@ -29,6 +29,8 @@ CURVES = {
 }
 # Curves from CSV files: name -> (csv file, x column, y column, series column, x label, y label).
 CSV_CURVES = {
+    "import": ("import.csv", "triangles", "median_s", "importer", "triangles (with vt, vn, 4 textured materials)",
+               "import time (s)"),
     "copies, whole process": ("scatter.csv", "copies", "seconds", "layout", "copies of the crate",
                               "lablight SCENE --output, wall time (s)"),
 }
