@@ -1,7 +1,7 @@
 // The lab's lighting model (shared/lab8-lighting.md), declared before VTK's Light::Dec tag.
 // Twin: tests/support/LabLightingReference.cxx computes the same colour on the CPU.
-// LabShaderCode.cxx defines LAB_MAX_DIR_LIGHTS, LAB_MAX_POINT_LIGHTS, LAB_MAX_SPOT_LIGHTS,
-// the counts in use LAB_DIR_LIGHTS, LAB_POINT_LIGHTS and LAB_SPOT_LIGHTS, LAB_PHONG and
+// LabShaderCode.cxx defines LAB_MAX_DIR_LIGHTS and LAB_MAX_SPOT_LIGHTS, the counts in use
+// LAB_DIR_LIGHTS and LAB_SPOT_LIGHTS, the index texture's width LAB_INDEX_ROW, LAB_PHONG and
 // LAB_SRGB (0 or 1), and LAB_DECLARE_UNIFORMS when the uniforms are not VTK custom uniforms
 // (which VTK then declares itself); each map's sampler as LAB_DIFFUSE_MAP, LAB_SPECULAR_MAP,
 // LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one.
@@ -13,11 +13,13 @@ uniform vec3 labDirDirection[LAB_MAX_DIR_LIGHTS]; // the way the light travels
 uniform vec3 labDirColour[LAB_MAX_DIR_LIGHTS];
 uniform float labDirAmbient[LAB_MAX_DIR_LIGHTS];
 uniform float labDirSpecular[LAB_MAX_DIR_LIGHTS];
-uniform vec3 labPointPosition[LAB_MAX_POINT_LIGHTS];
-uniform vec3 labPointColour[LAB_MAX_POINT_LIGHTS];
-uniform vec3 labPointAttenuation[LAB_MAX_POINT_LIGHTS]; // Kc, Kl, Kq
-uniform float labPointAmbient[LAB_MAX_POINT_LIGHTS];
-uniform float labPointSpecular[LAB_MAX_POINT_LIGHTS];
+// Point lights: vtkLabLightGrid's textures (src/shading/private/LabTileGrid.h says what they hold).
+uniform sampler2D labPointLights; // 3 texels a light: position, radius; colour, ambient; Kc Kl Kq, specular
+uniform sampler2D labTileLists;   // per 16-pixel tile: its first index and its count
+uniform sampler2D labTileIndices; // the lights of each tile
+uniform mat4 labProjection;       // eye to clip, for the fragment's tile
+uniform vec2 labTileScale;        // NDC's [0, 1] to tiles
+uniform vec2 labTileCount;
 uniform vec3 labSpotPosition[LAB_MAX_SPOT_LIGHTS];
 uniform vec3 labSpotDirection[LAB_MAX_SPOT_LIGHTS]; // its axis, the way it shines
 uniform vec3 labSpotColour[LAB_MAX_SPOT_LIGHTS];

@@ -36,12 +36,25 @@
     labAddLight(labTerms, normalize(-labDirDirection[i]), labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i],
       labDirLit[i], labN, labV, labN_s);
   }
-  for (int i = 0; i < LAB_POINT_LIGHTS; ++i)
+  // The point lights that can reach this fragment's tile, each cut beyond its culling radius
+  // (README, "Many lights"), where it adds less than the bound.
+  vec4 labClip = labProjection * vec4(labP, 1.0);
+  vec2 labTileXY = clamp(floor((labClip.xy / labClip.w * 0.5 + 0.5) * labTileScale), vec2(0.0), labTileCount - 1.0);
+  vec2 labList = texelFetch(labTileLists, ivec2(labTileXY), 0).rg;
+  for (int j = 0; j < int(labList.y); ++j)
   {
-    vec3 toLight = labPointPosition[i] - labP;
+    int e = int(labList.x) + j;
+    int i = int(texelFetch(labTileIndices, ivec2(e % LAB_INDEX_ROW, e / LAB_INDEX_ROW), 0).r);
+    vec4 place = texelFetch(labPointLights, ivec2(0, i), 0);
+    vec3 toLight = place.xyz - labP;
     float d = length(toLight);
-    labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labDecode(labPointColour[i]),
-      labPointAmbient[i], labPointSpecular[i], 1.0, labN, labV, labN_s);
+    if (d < place.w)
+    {
+      vec4 colour = texelFetch(labPointLights, ivec2(1, i), 0);
+      vec4 k = texelFetch(labPointLights, ivec2(2, i), 0);
+      labAddLight(labTerms, toLight / d, labAttenuation(k.xyz, d) * labDecode(colour.rgb), colour.a, k.w, 1.0, labN,
+        labV, labN_s);
+    }
   }
   for (int i = 0; i < LAB_SPOT_LIGHTS; ++i)
   {

@@ -11,6 +11,7 @@ vtk_module_add_module(LabLight::Shading
     LabAttachedShading.cxx
     LabAttenuation.cxx
     LabColorSpace.cxx
+    LabLightCulling.cxx
     LabLights.cxx
     LabShading.cxx
     LabShadingModel.cxx
@@ -19,8 +20,10 @@ vtk_module_add_module(LabLight::Shading
     vtkLabShading.cxx
     private/LabLightRig.cxx
     private/LabShaderCode.cxx
+    private/LabTileGrid.cxx
+    private/vtkLabLightGrid.cxx
     ${lablight_shader_sources}
   HEADERS vtkLabLight.h vtkLabPolyDataMapper.h vtkLabShading.h
-  NOWRAP_HEADERS LabAttenuation.h LabColorSpace.h LabLightParameters.h LabLights.h LabShading.h LabShadingModel.h)
+  NOWRAP_HEADERS LabAttenuation.h LabColorSpace.h LabLightCulling.h LabLightParameters.h LabLights.h LabShading.h LabShadingModel.h)
 # The light rig and the GLSL glue (private/) are not installed.
 vtk_module_include(LabLight::Shading PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)

@@ -1,12 +1,14 @@
 // The lab's lighting on an actor whose mapper stays as it is: the same GLSL and the same
 // replacements as vtkLabPolyDataMapper's (LabShaderCode.h), given through the actor's
-// vtkShaderProperty, and the lights as its custom uniforms, set before each render. Any
+// vtkShaderProperty, and the lights as its custom uniforms, set before each render (the
+// point lights' textures bound then, until the render ends: vtkLabLightGrid). Any
 // mapper that draws through vtkOpenGLPolyDataMapper's shaders takes it: composite data's
 // helpers and vtkOpenGLGlyph3DMapper's instanced glyphs too.
 #include "LabShading.h"
 
 #include "LabLightRig.h"
 #include "LabShaderCode.h"
+#include "vtkLabLightGrid.h"
 #include "vtkLabShading.h"
 
 #include <vtkActor.h>
@@ -56,7 +58,9 @@ public:
     const lablight::LightRig rig = lablight::eyeSpaceLights(renderer);
     this->Replace(rig);
     auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(this->Actor->GetShaderProperty());
-    lablight::setLabUniforms(shaders->GetFragmentCustomUniforms(), lablight::labUniformValues(this->Actor, rig));
+    const lablight::GridUniforms grid =
+      vtkLabLightGrid::Of(renderer)->Prepare(renderer, rig, lablight::ColorSpace::Linear);
+    lablight::setLabUniforms(shaders->GetFragmentCustomUniforms(), lablight::labUniformValues(this->Actor, rig, grid));
   }
 
 private:
@@ -87,6 +91,10 @@ private:
     settings.declareUniforms = false;
     const std::string declarations = lablight::lightingDeclarations(settings, rig);
     std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);
+    for (const auto& r : lablight::gridSamplerDeclarations())
+    {
+      replacements.push_back(r);
+    }
     if (rig.empty() && this->Actor->GetProperty()->GetLighting())
     {
       replacements.push_back(lablight::noLightReplacement(settings.maps));

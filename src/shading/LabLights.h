@@ -11,9 +11,10 @@
 namespace lablight
 {
 /// The most lights of each kind the lab shader draws (shaders/LabLightingDec.glsl gets
-/// them as #defines); more are dropped with one warning.
+/// them as #defines; point lights come in a texture, vtkLabLightGrid); more are dropped
+/// with one warning.
 constexpr int maxDirectionalLights = 8;
-constexpr int maxPointLights = 32;
+constexpr int maxPointLights = 1024;
 constexpr int maxSpotLights = 8;
 
 /// The light the parameters describe: world space, or camera space when it follows the

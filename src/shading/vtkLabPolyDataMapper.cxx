@@ -2,6 +2,7 @@
 
 #include "LabLightRig.h"
 #include "LabShaderCode.h"
+#include "vtkLabLightGrid.h"
 
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
@@ -127,5 +128,7 @@ void vtkLabPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, 
     this->Superclass::SetLightingShaderParameters(cellBO, ren, actor);
     return;
   }
-  lablight::setLabUniforms(cellBO.Program, lablight::labUniformValues(actor, this->Internals->Rig));
+  const lablight::LightRig& rig = this->Internals->Rig;
+  const lablight::GridUniforms grid = vtkLabLightGrid::Of(ren)->Prepare(ren, rig, this->ColorSpace);
+  lablight::setLabUniforms(cellBO.Program, lablight::labUniformValues(actor, rig, grid));
 }

@@ -14,6 +14,7 @@
 vtkStandardNewMacro(vtkLabShading);
 vtkInformationKeyMacro(vtkLabShading, SHININESS, Double);
 vtkInformationKeyMacro(vtkLabShading, ATTACHED_SHADING, ObjectBase);
+vtkInformationKeyMacro(vtkLabShading, LIGHT_GRID, ObjectBase);
 vtkInformationKeyRestrictedMacro(vtkLabShading, EMISSION, DoubleVector, 3);
 
 namespace

@@ -56,6 +56,8 @@ public:
 
   /// On an actor's property keys: the lab shading attached to it (attachLabShading).
   static vtkInformationObjectBaseKey* ATTACHED_SHADING();
+  /// On a renderer's information: its point lights and screen tiles (vtkLabLightGrid).
+  static vtkInformationObjectBaseKey* LIGHT_GRID();
 
 protected:
   vtkLabShading() = default;

@@ -22,10 +22,11 @@ struct LightRig
   std::vector<int> spotSlots;
 
   bool empty() const { return directional.empty() && point.empty() && spot.empty(); }
-  /// What the shader's code depends on: the counts and the slots.
+  /// What the shader's code depends on: whether there is a light, and the other lights' slots
+  /// (point lights are read from textures).
   bool sameShaderAs(const LightRig& other) const
   {
-    return point.size() == other.point.size() && directionalSlots == other.directionalSlots &&
+    return point.empty() == other.point.empty() && directionalSlots == other.directionalSlots &&
       spotSlots == other.spotSlots;
   }
 };

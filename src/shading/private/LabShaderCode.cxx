@@ -75,11 +75,9 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
   const auto define = [](const char* name, const std::string& value)
   { return std::string("#define ") + name + " " + value + "\n"; };
   std::string code = define("LAB_MAX_DIR_LIGHTS", std::to_string(maxDirectionalLights)) +
-    define("LAB_MAX_POINT_LIGHTS", std::to_string(maxPointLights)) +
     define("LAB_MAX_SPOT_LIGHTS", std::to_string(maxSpotLights)) +
     define("LAB_DIR_LIGHTS", std::to_string(rig.directional.size())) +
-    define("LAB_POINT_LIGHTS", std::to_string(rig.point.size())) +
-    define("LAB_SPOT_LIGHTS", std::to_string(rig.spot.size())) +
+    define("LAB_INDEX_ROW", std::to_string(indexRow)) + define("LAB_SPOT_LIGHTS", std::to_string(rig.spot.size())) +
     define("LAB_PHONG", settings.model == ShadingModel::Phong ? "1" : "0") +
     define("LAB_SRGB", settings.colorSpace == ColorSpace::SRGB ? "1" : "0") +
     define("LAB_DECLARE_UNIFORMS", settings.declareUniforms ? "1" : "0");
@@ -123,6 +121,16 @@ std::vector<Replacement> labReplacements(const LightRig& rig)
   return replacements;
 }
 
+std::vector<Replacement> gridSamplerDeclarations()
+{
+  std::vector<Replacement> replacements;
+  for (const char* name : { "labPointLights", "labTileLists", "labTileIndices" })
+  {
+    replacements.emplace_back(std::string("uniform int ") + name + ";", std::string("uniform sampler2D ") + name + ";");
+  }
+  return replacements;
+}
+
 Replacement noLightReplacement(const LabMaps& maps)
 {
   // VTK declares no normal then; the emission needs none.
@@ -148,24 +156,16 @@ bool replaceInShader(std::string& source, const std::vector<Replacement>& replac
   return lab;
 }
 
-LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
+LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig, const GridUniforms& grid)
 {
   LabUniformValues v;
+  v.grid = grid;
   for (const LightParameters& light : rig.directional)
   {
     v.dirDirection.push_back(floats(light.direction));
     v.dirColour.push_back(floats(light.colour));
     v.dirAmbient.push_back(float(light.ambient));
     v.dirSpecular.push_back(float(light.specular));
-  }
-  for (const LightParameters& light : rig.point)
-  {
-    const Attenuation& k = light.attenuation;
-    v.pointPosition.push_back(floats(light.position));
-    v.pointColour.push_back(floats(light.colour));
-    v.pointAttenuation.push_back(floats({ k.constant, k.linear, k.quadratic }));
-    v.pointAmbient.push_back(float(light.ambient));
-    v.pointSpecular.push_back(float(light.specular));
   }
   // Custom uniforms keep the size they were declared with: always the shader's array sizes.
   for (auto* values : { &v.dirDirection, &v.dirColour })
@@ -184,10 +184,6 @@ LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
     v.spotCosInner.push_back(float(std::cos(vtkMath::RadiansFromDegrees(light.innerCone))));
     v.spotCosOuter.push_back(float(std::cos(vtkMath::RadiansFromDegrees(light.outerCone))));
   }
-  for (auto* values : { &v.pointPosition, &v.pointColour, &v.pointAttenuation })
-  {
-    values->resize(maxPointLights);
-  }
   for (auto* values : { &v.spotPosition, &v.spotDirection, &v.spotColour, &v.spotAttenuation })
   {
     values->resize(maxSpotLights);
@@ -198,8 +194,6 @@ LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
   }
   v.dirAmbient.resize(maxDirectionalLights);
   v.dirSpecular.resize(maxDirectionalLights);
-  v.pointAmbient.resize(maxPointLights);
-  v.pointSpecular.resize(maxPointLights);
   vtkProperty* property = actor->GetProperty();
   v.shininess = float(vtkLabShading::GetShininess(property));
   double ke[3];

@@ -10,6 +10,7 @@
 #include "LabColorSpace.h"
 #include "LabLightRig.h"
 #include "LabShadingModel.h"
+#include "vtkLabLightGrid.h"
 
 #include <array>
 #include <string>
@@ -50,9 +51,9 @@ struct LabCodeSettings
   bool declareUniforms = true; // false: they are VTK custom uniforms, which VTK declares
 };
 
-/// The code that goes before //VTK::Light::Dec (the tag stays for VTK): the light counts
-/// (compile-time, so that the loops unroll as VTK's own per-light code does), the settings,
-/// and the functions.
+/// The code that goes before //VTK::Light::Dec (the tag stays for VTK): the directional and
+/// spot light counts (compile-time, so that their loops unroll as VTK's own per-light code
+/// does; point lights are read from the light grid's textures), the settings, and the functions.
 std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig& rig);
 
 /// A piece of VTK's finished fragment shader and what the lab puts in its place.
@@ -63,6 +64,9 @@ using Replacement = std::pair<std::string, std::string>;
 /// and the shadow-map pass's factors are made known to the lab's code.
 std::vector<Replacement> labReplacements(const LightRig& rig);
 
+/// VTK declares custom uniforms of type int; the light grid's are samplers.
+std::vector<Replacement> gridSamplerDeclarations();
+
 /// With no light on VTK writes its unlit colour; the lab's is the emission alone (ambient
 /// is per light), but for VTK's selections and vertices (ambient 1, diffuse 0), which keep
 /// VTK's colour.
@@ -71,20 +75,21 @@ Replacement noLightReplacement(const LabMaps& maps);
 /// Makes each replacement in a shader's source; returns whether the lab's colour went in.
 bool replaceInShader(std::string& source, const std::vector<Replacement>& replacements);
 
-/// The uniforms the lab's code reads besides VTK's, for one actor: the lights padded to the
-/// shader's array sizes, the shininess, the emission, and each map's texture-coordinate
-/// transform.
+/// The uniforms the lab's code reads besides VTK's, for one actor: the directional and spot
+/// lights padded to the shader's array sizes, the point lights' grid, the shininess, the
+/// emission, and each map's texture-coordinate transform.
 struct LabUniformValues
 {
-  std::vector<std::array<float, 3>> dirDirection, dirColour, pointPosition, pointColour, pointAttenuation;
+  std::vector<std::array<float, 3>> dirDirection, dirColour;
   std::vector<std::array<float, 3>> spotPosition, spotDirection, spotColour, spotAttenuation;
-  std::vector<float> dirAmbient, dirSpecular, pointAmbient, pointSpecular;
+  std::vector<float> dirAmbient, dirSpecular;
   std::vector<float> spotAmbient, spotSpecular, spotCosInner, spotCosOuter;
   float shininess = 32;
   std::array<float, 3> emission{};
   std::array<float, 16> diffuseTransform{}, specularTransform{}, emissiveTransform{}, alphaTransform{};
+  GridUniforms grid;
 };
-LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig);
+LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig, const GridUniforms& grid);
 
 /// Sets them on a vtkShaderProgram or as vtkUniforms (the same calls on both).
 template <class Target>
@@ -94,9 +99,6 @@ void setLabUniforms(Target* target, const LabUniformValues& v)
   { target->SetUniform3fv(name, int(values.size()), reinterpret_cast<const float(*)[3]>(values.data())); };
   vec3s("labDirDirection", v.dirDirection);
   vec3s("labDirColour", v.dirColour);
-  vec3s("labPointPosition", v.pointPosition);
-  vec3s("labPointColour", v.pointColour);
-  vec3s("labPointAttenuation", v.pointAttenuation);
   vec3s("labSpotPosition", v.spotPosition);
   vec3s("labSpotDirection", v.spotDirection);
   vec3s("labSpotColour", v.spotColour);
@@ -105,8 +107,6 @@ void setLabUniforms(Target* target, const LabUniformValues& v)
   { target->SetUniform1fv(name, int(values.size()), values.data()); };
   floats("labDirAmbient", v.dirAmbient);
   floats("labDirSpecular", v.dirSpecular);
-  floats("labPointAmbient", v.pointAmbient);
-  floats("labPointSpecular", v.pointSpecular);
   floats("labSpotAmbient", v.spotAmbient);
   floats("labSpotSpecular", v.spotSpecular);
   floats("labSpotCosInner", v.spotCosInner);
@@ -120,6 +120,13 @@ void setLabUniforms(Target* target, const LabUniformValues& v)
   matrix("labSpecularTransform", v.specularTransform);
   matrix("labEmissiveTransform", v.emissiveTransform);
   matrix("labAlphaTransform", v.alphaTransform);
+  target->SetUniformi("labPointLights", v.grid.pointLights);
+  target->SetUniformi("labTileLists", v.grid.tileLists);
+  target->SetUniformi("labTileIndices", v.grid.tileIndices);
+  matrix("labProjection", v.grid.projection);
+  std::array<float, 2> scale = v.grid.tileScale, count = v.grid.tileCount;
+  target->SetUniform2f("labTileScale", scale.data());
+  target->SetUniform2f("labTileCount", count.data());
 }
 }
 

@@ -1,0 +1,135 @@
+#include "vtkLabLightGrid.h"
+
+#include "vtkLabShading.h"
+
+#include <vtkActor.h>
+#include <vtkActorCollection.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkInformation.h>
+#include <vtkInformationObjectBaseKey.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkTextureObject.h>
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkLabLightGrid);
+
+namespace
+{
+// The largest Kd or Ks channel of the renderer's visible actors, at least 1 (maps are at most 1).
+double materialMax(vtkRenderer* renderer)
+{
+  double most = 1.0;
+  vtkActorCollection* actors = renderer->GetActors();
+  vtkCollectionSimpleIterator it;
+  actors->InitTraversal(it);
+  while (vtkActor* actor = actors->GetNextActor(it))
+  {
+    vtkProperty* p = actor->GetVisibility() ? actor->GetProperty() : nullptr;
+    for (int c = 0; p && c < 3; ++c)
+    {
+      most = std::max({ most, p->GetDiffuse() * p->GetDiffuseColor()[c], p->GetSpecular() * p->GetSpecularColor()[c] });
+    }
+  }
+  return most;
+}
+}
+
+vtkLabLightGrid::vtkLabLightGrid() = default;
+
+vtkLabLightGrid::~vtkLabLightGrid() = default;
+
+void vtkLabLightGrid::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Size: " << this->Width << " x " << this->Height << "\n";
+  os << indent << "PointLights: " << this->Lights.size() / (4 * lablight::texelsPerLight) << "\n";
+}
+
+vtkLabLightGrid* vtkLabLightGrid::Of(vtkRenderer* renderer)
+{
+  vtkInformation* info = renderer->GetInformation();
+  if (auto* grid = vtkLabLightGrid::SafeDownCast(info->Get(vtkLabShading::LIGHT_GRID())))
+  {
+    return grid;
+  }
+  vtkNew<vtkLabLightGrid> grid;
+  info->Set(vtkLabShading::LIGHT_GRID(), grid);
+  vtkNew<vtkCallbackCommand> end;
+  end->SetClientData(grid.Get());
+  end->SetCallback(
+    [](vtkObject*, unsigned long, void* grid, void*) { static_cast<vtkLabLightGrid*>(grid)->Deactivate(); });
+  renderer->AddObserver(vtkCommand::EndEvent, end);
+  return grid;
+}
+
+lablight::GridUniforms vtkLabLightGrid::Prepare(
+  vtkRenderer* renderer, const lablight::LightRig& rig, lablight::ColorSpace space)
+{
+  int width = 0, height = 0, x = 0, y = 0;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  vtkMatrix4x4* m =
+    renderer->GetActiveCamera()->GetProjectionTransformMatrix(double(width) / std::max(height, 1), -1, 1);
+  std::array<double, 16> projection;
+  std::copy(&m->Element[0][0], &m->Element[0][0] + 16, projection.begin());
+  const int fading = int(std::count_if(rig.point.begin(), rig.point.end(),
+    [](const lablight::LightParameters& l) { return l.attenuation.linear > 0 || l.attenuation.quadratic > 0; }));
+  const lablight::CullingMode mode = lablight::cullingModeFromEnvironment();
+  std::vector<float> lights = lablight::pointLightTexels(rig.point, { materialMax(renderer), space, fading }, mode);
+  if (lights != this->Lights || projection != this->Projection || width != this->Width || height != this->Height ||
+    mode != this->Mode || !this->PointLights->GetHandle())
+  {
+    this->Lights = lights;
+    this->Projection = projection;
+    this->Width = width;
+    this->Height = height;
+    this->Mode = mode;
+    this->Upload(renderer, lablight::buildTileGrid(std::move(lights), projection, width, height, mode));
+  }
+  for (vtkTextureObject* texture : { this->PointLights.Get(), this->TileLists.Get(), this->TileIndices.Get() })
+  {
+    texture->Activate();
+  }
+  this->Uniforms.pointLights = this->PointLights->GetTextureUnit();
+  this->Uniforms.tileLists = this->TileLists->GetTextureUnit();
+  this->Uniforms.tileIndices = this->TileIndices->GetTextureUnit();
+  return this->Uniforms;
+}
+
+void vtkLabLightGrid::Upload(vtkRenderer* renderer, const lablight::TileGrid& grid)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  std::vector<float> lights = grid.lights;
+  const int count = int(lights.size()) / (4 * lablight::texelsPerLight);
+  lights.resize(std::max<size_t>(lights.size(), 4 * lablight::texelsPerLight)); // a texture of no light is none
+  for (vtkTextureObject* texture : { this->PointLights.Get(), this->TileLists.Get(), this->TileIndices.Get() })
+  {
+    texture->SetContext(window);
+  }
+  this->PointLights->Create2DFromRaw(lablight::texelsPerLight, std::max(count, 1), 4, VTK_FLOAT, lights.data());
+  this->TileLists->Create2DFromRaw(grid.tilesX, grid.tilesY, 2, VTK_FLOAT, const_cast<float*>(grid.tiles.data()));
+  this->TileIndices->Create2DFromRaw(lablight::indexRow, int(grid.indices.size()) / lablight::indexRow, 1, VTK_FLOAT,
+    const_cast<float*>(grid.indices.data()));
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      this->Uniforms.projection[c * 4 + r] = float(this->Projection[r * 4 + c]);
+    }
+  }
+  this->Uniforms.tileScale = { float(this->Width) / lablight::tileSize, float(this->Height) / lablight::tileSize };
+  this->Uniforms.tileCount = { float(grid.tilesX), float(grid.tilesY) };
+}
+
+void vtkLabLightGrid::Deactivate()
+{
+  for (vtkTextureObject* texture : { this->PointLights.Get(), this->TileLists.Get(), this->TileIndices.Get() })
+  {
+    texture->Deactivate();
+  }
+}
