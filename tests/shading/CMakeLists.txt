@@ -24,4 +24,10 @@ foreach(suite test_vtk_features test_vtk_passes test_beyond_lab)
   lablight_add_backend_test(${suite})
 endforeach()
 
+# Many point lights: the culling bound, the tiles (their private header), lab8 under 256 lights.
+lablight_add_test_program(test_many_lights test_many_lights.cxx)
+target_link_libraries(test_many_lights PRIVATE LabLightingReference LabLightApp)
+target_include_directories(test_many_lights PRIVATE ${PROJECT_SOURCE_DIR}/src/shading/private)
+lablight_add_backend_test(test_many_lights)
+
 lablight_sanitize_tests()

@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace
 {
 struct View
@@ -144,4 +146,32 @@ TEST(AttachedShading, LightingOffIsVTKsUnlitColour)
   attached->actor->GetProperty()->LightingOn();
   expectSame(*mapper, *attached, "lighting on again");
   EXPECT_GT(labtest::maxChannelDifference(labtest::grab(attached->window), unlit), 10) << "the lights are back";
+}
+
+// 16 small bright lamps just above the sphere (radius 0.5), from the light grid's textures,
+// each reaching some tiles only (its culling radius 0.43), through both paths.
+TEST(AttachedShading, DrawsWhatTheLabMapperDrawsUnderManyCulledLights)
+{
+  auto mapper = view(lablight::ShadingModel::BlinnPhong, false);
+  auto attached = view(lablight::ShadingModel::BlinnPhong, true);
+  ASSERT_TRUE(mapper->window && attached->window);
+  for (View* v : { mapper.get(), attached.get() })
+  {
+    v->renderer->GetActiveCamera()->Dolly(2.0); // the sphere fills the window
+    v->renderer->ResetCameraClippingRange();
+  }
+  const labtest::Image before = labtest::grab(attached->window);
+  for (View* v : { mapper.get(), attached.get() })
+  {
+    for (int i = 0; i < 16; ++i)
+    {
+      const double x = 0.3 * (i % 4 - 1.5) / 1.5;
+      const double y = 0.3 * (i / 4 - 1.5) / 1.5;
+      const double z = std::sqrt(0.505 * 0.505 - x * x - y * y); // on the side facing the camera
+      v->renderer->AddLight(
+        lablight::makePointLight({ x, y, z }, { 1, 0, 2e6 }, { 10, 20 + 10 * (i % 2), 30 }, 0, 0.5));
+    }
+  }
+  expectSame(*mapper, *attached, "16 lamps");
+  EXPECT_GT(labtest::fractionDifferent(before, labtest::grab(attached->window), 4), 0.005) << "the lamps show";
 }

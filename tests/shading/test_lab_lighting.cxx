@@ -400,6 +400,22 @@ TEST(LabLighting, MoreLightsThanSupportedUsesTheFirstOnes)
   expectMatchesReference(scene);
 }
 
+// 256 small lamps over the quad, culled per tile: what the culling leaves out adds up to
+// under 0.5/255, well inside the tolerance.
+TEST(LabLighting, TwoHundredFiftySixPointLightsOnAQuad)
+{
+  Scene scene;
+  scene.kd = { 0.9, 0.8, 0.7 };
+  for (int i = 0; i < 256; ++i)
+  {
+    const double x = -0.95 + 1.9 * (i % 16) / 15.0;
+    const double y = -0.95 + 1.9 * (i / 16) / 15.0;
+    scene.point.push_back(lablight::pointLight(
+      { x, y, 0.15 }, { 1, 0, 150 }, { 0.05 + 0.1 * (i % 3), 0.08, 0.15 - 0.04 * (i % 4) }, 0.02, 0.3));
+  }
+  expectMatchesReference(scene);
+}
+
 // (d) diffuse and specular checker maps
 TEST(LabLighting, DiffuseAndSpecularCheckerMaps)
 {
