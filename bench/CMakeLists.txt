@@ -19,3 +19,8 @@ lablight_add_benchmark(bench_beyond_lab bench_beyond_lab.cxx)
 lablight_add_benchmark(bench_memory bench_memory.cxx)
 target_link_libraries(bench_memory PRIVATE LabLightApp)
 target_compile_definitions(bench_memory PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The lab8 scene under 1 to 256 point lights, culled and not (see its first comment)
+lablight_add_benchmark(bench_many_lights bench_many_lights.cxx)
+target_link_libraries(bench_many_lights PRIVATE LabLightApp)
+target_compile_definitions(bench_many_lights PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
