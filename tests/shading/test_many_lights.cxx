@@ -120,10 +120,11 @@ bool lists(const lablight::TileGrid& grid, int tile, int light)
 TEST(TileGrid, EveryPixelASphereReachesListsItsLight)
 {
   constexpr int width = 500, height = 300;
-  for (bool parallel : { false, true })
+  for (int kind : { 0, 1, 2 }) // perspective, parallel, perspective off its axis
   {
     vtkNew<vtkCamera> camera;
-    camera->SetParallelProjection(parallel);
+    camera->SetParallelProjection(kind == 1);
+    camera->SetWindowCenter(kind == 2 ? 0.3 : 0, kind == 2 ? -0.2 : 0);
     camera->SetParallelScale(6);
     camera->SetClippingRange(0.1, 100);
     const auto projection = projectionOf(camera, width, height);

@@ -16,24 +16,57 @@ struct TileRect
   int x0, y0, x1, y1; // inclusive; x0 > x1: none
 };
 
-// The tiles a sphere's bounding box covers once projected: all where a corner is not in
-// front of the eye (the box's projection is unbounded), none where every corner is behind it.
-TileRect coveredTiles(
-  const float* place, const std::array<double, 16>& m, int width, int height, int tilesX, int tilesY)
+enum class Reach
 {
-  const TileRect all{ 0, 0, tilesX - 1, tilesY - 1 };
-  const double r = place[3];
-  if (!(r < neverCut))
+  None,    // wholly behind the eye
+  All,     // around the eye or across its plane: its projection is unbounded
+  Bounded, // within lo..hi in NDC
+};
+
+// A plain perspective (VTK's camera without shear): clip w = -z.
+bool perspective(const std::array<double, 16>& m)
+{
+  return m[12] == 0 && m[13] == 0 && m[14] == -1 && m[15] == 0 && m[1] == 0 && m[4] == 0 && m[0] > 0 && m[5] > 0;
+}
+
+// The sphere's exact extent on each axis: the lines from the eye tangent to it, in the plane
+// of that axis and the view direction.
+Reach sphereBounds(const double c[3], double r, const std::array<double, 16>& m, double lo[2], double hi[2])
+{
+  if (c[2] >= r)
   {
-    return all;
+    return Reach::None;
   }
-  double lo[2] = { 1e300, 1e300 };
-  double hi[2] = { -1e300, -1e300 };
+  const double scale[2] = { m[0], m[5] };
+  const double shift[2] = { m[2], m[6] };
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    const double length = std::hypot(c[axis], c[2]);
+    if (length <= r)
+    {
+      return Reach::All;
+    }
+    const double centre = std::atan2(c[axis], -c[2]);
+    const double half = std::asin(r / length);
+    if (centre + half >= M_PI / 2 || centre - half <= -M_PI / 2)
+    {
+      return Reach::All;
+    }
+    lo[axis] = scale[axis] * std::tan(centre - half) - shift[axis];
+    hi[axis] = scale[axis] * std::tan(centre + half) - shift[axis];
+  }
+  return Reach::Bounded;
+}
+
+// Other projections (parallel ones): the sphere's bounding box, projected.
+Reach boxBounds(const double c[3], double r, const std::array<double, 16>& m, double lo[2], double hi[2])
+{
+  lo[0] = lo[1] = 1e300;
+  hi[0] = hi[1] = -1e300;
   int behind = 0;
   for (int corner = 0; corner < 8; ++corner)
   {
-    const double p[3] = { place[0] + (corner & 1 ? r : -r), place[1] + (corner & 2 ? r : -r),
-      place[2] + (corner & 4 ? r : -r) };
+    const double p[3] = { c[0] + (corner & 1 ? r : -r), c[1] + (corner & 2 ? r : -r), c[2] + (corner & 4 ? r : -r) };
     double clip[4];
     for (int row = 0; row < 4; ++row)
     {
@@ -50,13 +83,25 @@ TileRect coveredTiles(
       hi[axis] = std::max(hi[axis], clip[axis] / clip[3]);
     }
   }
-  if (behind == 8)
-  {
-    return { 1, 0, 0, 0 };
-  }
-  if (behind > 0)
+  return behind == 8 ? Reach::None : behind > 0 ? Reach::All : Reach::Bounded;
+}
+
+// The tiles a light's culling sphere covers once projected.
+TileRect coveredTiles(
+  const float* place, const std::array<double, 16>& m, int width, int height, int tilesX, int tilesY)
+{
+  const TileRect all{ 0, 0, tilesX - 1, tilesY - 1 };
+  const double r = place[3];
+  if (!(r < neverCut))
   {
     return all;
+  }
+  const double c[3] = { place[0], place[1], place[2] };
+  double lo[2], hi[2];
+  const Reach reach = perspective(m) ? sphereBounds(c, r, m, lo, hi) : boxBounds(c, r, m, lo, hi);
+  if (reach != Reach::Bounded)
+  {
+    return reach == Reach::All ? all : TileRect{ 1, 0, 0, 0 };
   }
   // NDC to tiles as the shader maps them, a pixel wider each side for its float arithmetic.
   const auto tile = [](double ndc, int pixels, double margin, int tiles)
