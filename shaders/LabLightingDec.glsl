@@ -1,7 +1,9 @@
 // The lab's lighting model (shared/lab8-lighting.md), declared before VTK's Light::Dec tag.
 // Twin: tests/support/LabLightingReference.cxx computes the same colour on the CPU.
 // LabShaderCode.cxx defines LAB_MAX_DIR_LIGHTS and LAB_MAX_SPOT_LIGHTS, the counts in use
-// LAB_DIR_LIGHTS and LAB_SPOT_LIGHTS, the index texture's width LAB_INDEX_ROW, LAB_PHONG and
+// LAB_DIR_LIGHTS and LAB_SPOT_LIGHTS, LAB_UNROLLED_POINT_LIGHTS (up to LAB_MAX_UNROLLED_POINT_LIGHTS
+// point lights from uniforms; -1: from the light grid's textures), the index texture's width
+// LAB_INDEX_ROW, LAB_PHONG and
 // LAB_SRGB (0 or 1), and LAB_DECLARE_UNIFORMS when the uniforms are not VTK custom uniforms
 // (which VTK then declares itself); each map's sampler as LAB_DIFFUSE_MAP, LAB_SPECULAR_MAP,
 // LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one.
@@ -13,7 +15,12 @@ uniform vec3 labDirDirection[LAB_MAX_DIR_LIGHTS]; // the way the light travels
 uniform vec3 labDirColour[LAB_MAX_DIR_LIGHTS];
 uniform float labDirAmbient[LAB_MAX_DIR_LIGHTS];
 uniform float labDirSpecular[LAB_MAX_DIR_LIGHTS];
-// Point lights: vtkLabLightGrid's textures (src/shading/private/LabTileGrid.h says what they hold).
+uniform vec3 labPointPosition[LAB_MAX_UNROLLED_POINT_LIGHTS]; // a few point lights
+uniform vec3 labPointColour[LAB_MAX_UNROLLED_POINT_LIGHTS];
+uniform vec3 labPointAttenuation[LAB_MAX_UNROLLED_POINT_LIGHTS]; // Kc, Kl, Kq
+uniform float labPointAmbient[LAB_MAX_UNROLLED_POINT_LIGHTS];
+uniform float labPointSpecular[LAB_MAX_UNROLLED_POINT_LIGHTS];
+// More point lights: vtkLabLightGrid's textures (src/shading/private/LabTileGrid.h says what they hold).
 uniform sampler2D labPointLights; // 3 texels a light: position, radius; colour, ambient; Kc Kl Kq, specular
 uniform sampler2D labTileLists;   // per 16-pixel tile: its first index and its count
 uniform sampler2D labTileIndices; // the lights of each tile

@@ -36,6 +36,17 @@
     labAddLight(labTerms, normalize(-labDirDirection[i]), labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i],
       labDirLit[i], labN, labV, labN_s);
   }
+#if LAB_UNROLLED_POINT_LIGHTS >= 0
+  // A few point lights: uniforms, the loop unrolled, every light everywhere (llvmpipe draws
+  // them faster so than from textures).
+  for (int i = 0; i < LAB_UNROLLED_POINT_LIGHTS; ++i)
+  {
+    vec3 toLight = labPointPosition[i] - labP;
+    float d = length(toLight);
+    labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labDecode(labPointColour[i]),
+      labPointAmbient[i], labPointSpecular[i], 1.0, labN, labV, labN_s);
+  }
+#else
   // The point lights that can reach this fragment's tile, each cut beyond its culling radius
   // (README, "Many lights"), where it adds less than the bound.
   vec4 labClip = labProjection * vec4(labP, 1.0);
@@ -56,6 +67,7 @@
         labV, labN_s);
     }
   }
+#endif
   for (int i = 0; i < LAB_SPOT_LIGHTS; ++i)
   {
     vec3 toLight = labSpotPosition[i] - labP;

@@ -15,6 +15,9 @@ namespace lablight
 /// with one warning.
 constexpr int maxDirectionalLights = 8;
 constexpr int maxPointLights = 1024;
+/// Up to this many point lights come as uniforms, every one lit everywhere: faster than the
+/// light grid's textures on llvmpipe where there are few (README, "Many lights").
+constexpr int maxUnrolledPointLights = 8;
 constexpr int maxSpotLights = 8;
 
 /// The light the parameters describe: world space, or camera space when it follows the

@@ -169,7 +169,7 @@ TEST(AttachedShading, DrawsWhatTheLabMapperDrawsUnderManyCulledLights)
       const double y = 0.3 * (i / 4 - 1.5) / 1.5;
       const double z = std::sqrt(0.505 * 0.505 - x * x - y * y); // on the side facing the camera
       v->renderer->AddLight(
-        lablight::makePointLight({ x, y, z }, { 1, 0, 2e6 }, { 10, 20 + 10 * (i % 2), 30 }, 0, 0.5));
+        lablight::makePointLight({ x, y, z }, { 1, 0, 2e6 }, { 10, 20.0 + 10 * (i % 2), 30 }, 0, 0.5));
     }
   }
   expectSame(*mapper, *attached, "16 lamps");

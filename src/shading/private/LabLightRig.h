@@ -3,6 +3,7 @@
 #define LabLightRig_h
 
 #include "LabLightParameters.h"
+#include "LabLights.h" // maxUnrolledPointLights
 
 #include <vector>
 
@@ -22,11 +23,12 @@ struct LightRig
   std::vector<int> spotSlots;
 
   bool empty() const { return directional.empty() && point.empty() && spot.empty(); }
-  /// What the shader's code depends on: whether there is a light, and the other lights' slots
-  /// (point lights are read from textures).
+  /// The point lights the shader takes as uniforms, or -1 where it reads them from textures.
+  int unrolledPointLights() const { return int(point.size()) <= maxUnrolledPointLights ? int(point.size()) : -1; }
+  /// What the shader's code depends on: the unrolled point lights and the other lights' slots.
   bool sameShaderAs(const LightRig& other) const
   {
-    return point.empty() == other.point.empty() && directionalSlots == other.directionalSlots &&
+    return unrolledPointLights() == other.unrolledPointLights() && directionalSlots == other.directionalSlots &&
       spotSlots == other.spotSlots;
   }
 };

@@ -77,6 +77,8 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
   std::string code = define("LAB_MAX_DIR_LIGHTS", std::to_string(maxDirectionalLights)) +
     define("LAB_MAX_SPOT_LIGHTS", std::to_string(maxSpotLights)) +
     define("LAB_DIR_LIGHTS", std::to_string(rig.directional.size())) +
+    define("LAB_MAX_UNROLLED_POINT_LIGHTS", std::to_string(maxUnrolledPointLights)) +
+    define("LAB_UNROLLED_POINT_LIGHTS", std::to_string(rig.unrolledPointLights())) +
     define("LAB_INDEX_ROW", std::to_string(indexRow)) + define("LAB_SPOT_LIGHTS", std::to_string(rig.spot.size())) +
     define("LAB_PHONG", settings.model == ShadingModel::Phong ? "1" : "0") +
     define("LAB_SRGB", settings.colorSpace == ColorSpace::SRGB ? "1" : "0") +
@@ -167,6 +169,16 @@ LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig, const Gr
     v.dirAmbient.push_back(float(light.ambient));
     v.dirSpecular.push_back(float(light.specular));
   }
+  for (int i = 0; i < rig.unrolledPointLights(); ++i)
+  {
+    const LightParameters& light = rig.point[i];
+    const Attenuation& k = light.attenuation;
+    v.pointPosition.push_back(floats(light.position));
+    v.pointColour.push_back(floats(light.colour));
+    v.pointAttenuation.push_back(floats({ k.constant, k.linear, k.quadratic }));
+    v.pointAmbient.push_back(float(light.ambient));
+    v.pointSpecular.push_back(float(light.specular));
+  }
   // Custom uniforms keep the size they were declared with: always the shader's array sizes.
   for (auto* values : { &v.dirDirection, &v.dirColour })
   {
@@ -192,6 +204,12 @@ LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig, const Gr
   {
     values->resize(maxSpotLights);
   }
+  for (auto* values : { &v.pointPosition, &v.pointColour, &v.pointAttenuation })
+  {
+    values->resize(maxUnrolledPointLights);
+  }
+  v.pointAmbient.resize(maxUnrolledPointLights);
+  v.pointSpecular.resize(maxUnrolledPointLights);
   v.dirAmbient.resize(maxDirectionalLights);
   v.dirSpecular.resize(maxDirectionalLights);
   vtkProperty* property = actor->GetProperty();

@@ -51,9 +51,10 @@ struct LabCodeSettings
   bool declareUniforms = true; // false: they are VTK custom uniforms, which VTK declares
 };
 
-/// The code that goes before //VTK::Light::Dec (the tag stays for VTK): the directional and
-/// spot light counts (compile-time, so that their loops unroll as VTK's own per-light code
-/// does; point lights are read from the light grid's textures), the settings, and the functions.
+/// The code that goes before //VTK::Light::Dec (the tag stays for VTK): the light counts
+/// (compile-time, so that the loops unroll as VTK's own per-light code does; more than
+/// maxUnrolledPointLights point lights are read from the light grid's textures), the
+/// settings, and the functions.
 std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig& rig);
 
 /// A piece of VTK's finished fragment shader and what the lab puts in its place.
@@ -75,14 +76,14 @@ Replacement noLightReplacement(const LabMaps& maps);
 /// Makes each replacement in a shader's source; returns whether the lab's colour went in.
 bool replaceInShader(std::string& source, const std::vector<Replacement>& replacements);
 
-/// The uniforms the lab's code reads besides VTK's, for one actor: the directional and spot
-/// lights padded to the shader's array sizes, the point lights' grid, the shininess, the
-/// emission, and each map's texture-coordinate transform.
+/// The uniforms the lab's code reads besides VTK's, for one actor: the lights padded to the
+/// shader's array sizes (point lights where there are few), the point lights' grid, the
+/// shininess, the emission, and each map's texture-coordinate transform.
 struct LabUniformValues
 {
-  std::vector<std::array<float, 3>> dirDirection, dirColour;
+  std::vector<std::array<float, 3>> dirDirection, dirColour, pointPosition, pointColour, pointAttenuation;
   std::vector<std::array<float, 3>> spotPosition, spotDirection, spotColour, spotAttenuation;
-  std::vector<float> dirAmbient, dirSpecular;
+  std::vector<float> dirAmbient, dirSpecular, pointAmbient, pointSpecular;
   std::vector<float> spotAmbient, spotSpecular, spotCosInner, spotCosOuter;
   float shininess = 32;
   std::array<float, 3> emission{};
@@ -99,6 +100,9 @@ void setLabUniforms(Target* target, const LabUniformValues& v)
   { target->SetUniform3fv(name, int(values.size()), reinterpret_cast<const float(*)[3]>(values.data())); };
   vec3s("labDirDirection", v.dirDirection);
   vec3s("labDirColour", v.dirColour);
+  vec3s("labPointPosition", v.pointPosition);
+  vec3s("labPointColour", v.pointColour);
+  vec3s("labPointAttenuation", v.pointAttenuation);
   vec3s("labSpotPosition", v.spotPosition);
   vec3s("labSpotDirection", v.spotDirection);
   vec3s("labSpotColour", v.spotColour);
@@ -107,6 +111,8 @@ void setLabUniforms(Target* target, const LabUniformValues& v)
   { target->SetUniform1fv(name, int(values.size()), values.data()); };
   floats("labDirAmbient", v.dirAmbient);
   floats("labDirSpecular", v.dirSpecular);
+  floats("labPointAmbient", v.pointAmbient);
+  floats("labPointSpecular", v.pointSpecular);
   floats("labSpotAmbient", v.spotAmbient);
   floats("labSpotSpecular", v.spotSpecular);
   floats("labSpotCosInner", v.spotCosInner);

@@ -106,7 +106,8 @@ void vtkLabLightGrid::Upload(vtkRenderer* renderer, const lablight::TileGrid& gr
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   std::vector<float> lights = grid.lights;
   const int count = int(lights.size()) / (4 * lablight::texelsPerLight);
-  lights.resize(std::max<size_t>(lights.size(), 4 * lablight::texelsPerLight)); // a texture of no light is none
+  lights.resize(std::max<size_t>(
+    lights.size(), 4 * lablight::texelsPerLight)); // no light: one blank texel row, as a texture needs one
   for (vtkTextureObject* texture : { this->PointLights.Get(), this->TileLists.Get(), this->TileIndices.Get() })
   {
     texture->SetContext(window);
