@@ -3,6 +3,7 @@
 // tiles against every light listed everywhere, pixel for pixel.
 #include "LabLightCulling.h"
 #include "LabLightingReference.h"
+#include "LabLights.h"
 #include "LabScene.h"
 #include "LabSceneBuilder.h"
 #include "LabShading.h"
@@ -155,8 +156,8 @@ TEST(TileGrid, EveryPixelASphereReachesListsItsLight)
           clip[r] =
             projection[r * 4] * p.x + projection[r * 4 + 1] * p.y + projection[r * 4 + 2] * p.z + projection[r * 4 + 3];
         }
-        const double x = (clip[0] / clip[3] * 0.5 + 0.5) * width / lablight::tileSize;
-        const double y = (clip[1] / clip[3] * 0.5 + 0.5) * height / lablight::tileSize;
+        const double x = (clip[0] / clip[3] * 0.5 + 0.5) * width / grid.tileSize;
+        const double y = (clip[1] / clip[3] * 0.5 + 0.5) * height / grid.tileSize;
         if (clip[3] <= 0 || x < 0 || y < 0 || x >= grid.tilesX || y >= grid.tilesY)
         {
           continue; // off the screen
@@ -186,6 +187,23 @@ TEST(TileGrid, ASphereReachingBehindTheEyeCoversEveryTileAndOneBehindItNone)
     EXPECT_TRUE(lists(grid, t, 0));
     EXPECT_FALSE(lists(grid, t, 1));
   }
+}
+
+// The most lights on the largest image lablight makes: the tiles grow so that every list fits.
+TEST(TileGrid, HugeImagesUnderManyLightsGetLargerTiles)
+{
+  vtkNew<vtkCamera> camera;
+  std::vector<float> lights;
+  for (int i = 0; i < lablight::maxPointLights; ++i)
+  {
+    const std::vector<float> texels = sphere({ 0, 0, -5 }, 1e30);
+    lights.insert(lights.end(), texels.begin(), texels.end());
+  }
+  const lablight::TileGrid grid =
+    lablight::buildTileGrid(lights, projectionOf(camera, 8192, 8192), 8192, 8192, lablight::CullingMode::Tiles);
+  EXPECT_GT(grid.tileSize, lablight::tileSize);
+  EXPECT_LE(grid.indices.size(), size_t(lablight::maxIndices));
+  EXPECT_EQ(grid.tiles.back(), float(lablight::maxPointLights)) << "the last tile lists every light";
 }
 
 // lab8 (its directional light kept) under 64 small lamps of finite range, in-process, drawn

@@ -88,7 +88,7 @@ Reach boxBounds(const double c[3], double r, const std::array<double, 16>& m, do
 
 // The tiles a light's culling sphere covers once projected.
 TileRect coveredTiles(
-  const float* place, const std::array<double, 16>& m, int width, int height, int tilesX, int tilesY)
+  const float* place, const std::array<double, 16>& m, int width, int height, int tile, int tilesX, int tilesY)
 {
   const TileRect all{ 0, 0, tilesX - 1, tilesY - 1 };
   const double r = place[3];
@@ -104,13 +104,13 @@ TileRect coveredTiles(
     return reach == Reach::All ? all : TileRect{ 1, 0, 0, 0 };
   }
   // NDC to tiles as the shader maps them, a pixel wider each side for its float arithmetic.
-  const auto tile = [](double ndc, int pixels, double margin, int tiles)
+  const auto tileOf = [tile](double ndc, int pixels, double margin, int tiles)
   {
-    const double t = std::floor(((ndc * 0.5 + 0.5) * pixels + margin) / tileSize);
+    const double t = std::floor(((ndc * 0.5 + 0.5) * pixels + margin) / tile);
     return int(std::clamp(t, -1.0, double(tiles)));
   };
-  TileRect rect{ tile(lo[0], width, -1, tilesX), tile(lo[1], height, -1, tilesY), tile(hi[0], width, 1, tilesX),
-    tile(hi[1], height, 1, tilesY) };
+  TileRect rect{ tileOf(lo[0], width, -1, tilesX), tileOf(lo[1], height, -1, tilesY), tileOf(hi[0], width, 1, tilesX),
+    tileOf(hi[1], height, 1, tilesY) };
   rect.x0 = std::max(rect.x0, 0);
   rect.y0 = std::max(rect.y0, 0);
   rect.x1 = std::min(rect.x1, tilesX - 1);
@@ -147,10 +147,15 @@ TileGrid buildTileGrid(
   std::vector<float> lights, const std::array<double, 16>& projection, int width, int height, CullingMode mode)
 {
   TileGrid grid;
-  grid.tilesX = std::max(1, (width + tileSize - 1) / tileSize);
-  grid.tilesY = std::max(1, (height + tileSize - 1) / tileSize);
   grid.lights = std::move(lights);
   const int count = int(grid.lights.size()) / (4 * texelsPerLight);
+  const auto tiles = [](int pixels, int tile) { return std::max(1, (pixels + tile - 1) / tile); };
+  while (double(tiles(width, grid.tileSize)) * tiles(height, grid.tileSize) * count > maxIndices)
+  {
+    grid.tileSize *= 2; // huge images under many lights: larger tiles
+  }
+  grid.tilesX = tiles(width, grid.tileSize);
+  grid.tilesY = tiles(height, grid.tileSize);
   std::vector<std::vector<int>> lists(size_t(grid.tilesX) * grid.tilesY);
   for (int i = 0; i < count; ++i)
   {
@@ -160,7 +165,7 @@ TileGrid buildTileGrid(
       continue; // never reaches the threshold
     }
     const TileRect rect = mode == CullingMode::Tiles
-      ? coveredTiles(place, projection, width, height, grid.tilesX, grid.tilesY)
+      ? coveredTiles(place, projection, width, height, grid.tileSize, grid.tilesX, grid.tilesY)
       : TileRect{ 0, 0, grid.tilesX - 1, grid.tilesY - 1 };
     for (int y = rect.y0; y <= rect.y1; ++y)
     {

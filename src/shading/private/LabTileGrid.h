@@ -1,5 +1,5 @@
-// The screen's tiles and the point lights that can reach each, built on the CPU each frame
-// and read by the lab's shader from textures (vtkLabLightGrid).
+// The screen's tiles and the point lights that can reach each, built on the CPU when the lights
+// or the view change, and read by the lab's shader from textures (vtkLabLightGrid).
 #ifndef LabTileGrid_h
 #define LabTileGrid_h
 
@@ -22,12 +22,14 @@ enum class CullingMode
 };
 CullingMode cullingModeFromEnvironment();
 
-constexpr int tileSize = 16;      // pixels a side
-constexpr int indexRow = 1024;    // the index texture's width
-constexpr int texelsPerLight = 3; // position and radius; colour and ambient; Kc, Kl, Kq and specular
+constexpr int tileSize = 16;                // pixels a side, unless the lists would overflow maxIndices
+constexpr int indexRow = 1024;              // the index texture's width
+constexpr int maxIndices = indexRow * 8192; // 8192 rows: within what Mesa and GPUs allow
+constexpr int texelsPerLight = 3;           // position and radius; colour and ambient; Kc, Kl, Kq and specular
 
 struct TileGrid
 {
+  int tileSize = lablight::tileSize; // doubled until every light in every tile fits maxIndices
   int tilesX = 1;
   int tilesY = 1;
   std::vector<float> lights;  // texelsPerLight RGBA texels a light, a row each

@@ -123,7 +123,7 @@ void vtkLabLightGrid::Upload(vtkRenderer* renderer, const lablight::TileGrid& gr
       this->Uniforms.projection[c * 4 + r] = float(this->Projection[r * 4 + c]);
     }
   }
-  this->Uniforms.tileScale = { float(this->Width) / lablight::tileSize, float(this->Height) / lablight::tileSize };
+  this->Uniforms.tileScale = { float(this->Width) / grid.tileSize, float(this->Height) / grid.tileSize };
   this->Uniforms.tileCount = { float(grid.tilesX), float(grid.tilesY) };
 }
 
