@@ -213,7 +213,7 @@ struct Lab8
   vtkSmartPointer<vtkRenderWindow> window = labtest::startWindow(400, 225);
   vtkNew<vtkRenderer> renderer;
 
-  Lab8()
+  explicit Lab8(lablight::ColorSpace space)
   {
     if (!window)
     {
@@ -230,9 +230,9 @@ struct Lab8
         { 0.2 + 0.8 * u(random), 0.2 + 0.8 * u(random), 0.2 + 0.8 * u(random) }, 0.05, 0.5));
     }
     scene.lights = lights;
+    scene.colorSpace = space;
     lablight::buildScene(scene, renderer, lablight::quietImport());
     lablight::placeCamera(scene.camera, renderer);
-    lablight::applyLabShading(renderer, lablight::ShadingModel::BlinnPhong);
   }
 
   labtest::Image render(const char* culling)
@@ -244,9 +244,12 @@ struct Lab8
   }
 };
 
-TEST(ManyLights, Lab8Under64LightsIsTheSameCulledByTilesPixelForPixel)
+// Tiles against every light everywhere (=cut) pixel for pixel; against the contract itself
+// (=off, no light cut) within a step: what was cut adds up to under 0.5/255 a channel of
+// the output (in sRGB too), so 8-bit rounding moves some pixels by one.
+void expectCulledAsUnculled(lablight::ColorSpace space)
 {
-  Lab8 lab8;
+  Lab8 lab8(space);
   ASSERT_TRUE(lab8.window);
   const labtest::Image tiles = lab8.render("tiles");
   const labtest::Image cut = lab8.render("cut");
@@ -254,10 +257,18 @@ TEST(ManyLights, Lab8Under64LightsIsTheSameCulledByTilesPixelForPixel)
   ASSERT_EQ(tiles.width, 400);
   EXPECT_GT(labtest::luminanceDeviation(tiles), 5.0) << "blank";
   EXPECT_EQ(labtest::maxChannelDifference(tiles, cut), 0);
-  // Against the contract itself (no light cut): what was cut adds up to under 0.5/255 a
-  // channel, so 8-bit rounding moves some pixels by one.
   EXPECT_LE(labtest::maxChannelDifference(tiles, off), 1);
   EXPECT_LT(labtest::fractionDifferent(tiles, off, 0), 0.05);
   std::printf("tiles against off: %g of the pixels differ\n", labtest::fractionDifferent(tiles, off, 0));
+}
+
+TEST(ManyLights, Lab8Under64LightsIsTheSameCulledByTilesPixelForPixel)
+{
+  expectCulledAsUnculled(lablight::ColorSpace::Linear);
+}
+
+TEST(ManyLights, Lab8InSrgbUnder64LightsIsTheSameCulledByTilesPixelForPixel)
+{
+  expectCulledAsUnculled(lablight::ColorSpace::SRGB);
 }
 }
