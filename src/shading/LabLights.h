@@ -11,9 +11,13 @@
 namespace lablight
 {
 /// The most lights of each kind the lab shader draws (shaders/LabLightingDec.glsl gets
-/// them as #defines); more are dropped with one warning.
+/// them as #defines; point lights come in a texture, vtkLabLightGrid); more are dropped
+/// with one warning.
 constexpr int maxDirectionalLights = 8;
-constexpr int maxPointLights = 32;
+constexpr int maxPointLights = 1024;
+/// Up to this many point lights come as uniforms, every one lit everywhere: faster than the
+/// light grid's textures on llvmpipe where there are few (README, "Many lights").
+constexpr int maxUnrolledPointLights = 8;
 constexpr int maxSpotLights = 8;
 
 /// The light the parameters describe: world space, or camera space when it follows the

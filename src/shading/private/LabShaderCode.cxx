@@ -75,11 +75,11 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
   const auto define = [](const char* name, const std::string& value)
   { return std::string("#define ") + name + " " + value + "\n"; };
   std::string code = define("LAB_MAX_DIR_LIGHTS", std::to_string(maxDirectionalLights)) +
-    define("LAB_MAX_POINT_LIGHTS", std::to_string(maxPointLights)) +
     define("LAB_MAX_SPOT_LIGHTS", std::to_string(maxSpotLights)) +
     define("LAB_DIR_LIGHTS", std::to_string(rig.directional.size())) +
-    define("LAB_POINT_LIGHTS", std::to_string(rig.point.size())) +
-    define("LAB_SPOT_LIGHTS", std::to_string(rig.spot.size())) +
+    define("LAB_MAX_UNROLLED_POINT_LIGHTS", std::to_string(maxUnrolledPointLights)) +
+    define("LAB_UNROLLED_POINT_LIGHTS", std::to_string(rig.unrolledPointLights())) +
+    define("LAB_INDEX_ROW", std::to_string(indexRow)) + define("LAB_SPOT_LIGHTS", std::to_string(rig.spot.size())) +
     define("LAB_PHONG", settings.model == ShadingModel::Phong ? "1" : "0") +
     define("LAB_SRGB", settings.colorSpace == ColorSpace::SRGB ? "1" : "0") +
     define("LAB_DECLARE_UNIFORMS", settings.declareUniforms ? "1" : "0");
@@ -123,6 +123,16 @@ std::vector<Replacement> labReplacements(const LightRig& rig)
   return replacements;
 }
 
+std::vector<Replacement> gridSamplerDeclarations()
+{
+  std::vector<Replacement> replacements;
+  for (const char* name : { "labPointLights", "labTileLists", "labTileIndices" })
+  {
+    replacements.emplace_back(std::string("uniform int ") + name + ";", std::string("uniform sampler2D ") + name + ";");
+  }
+  return replacements;
+}
+
 Replacement noLightReplacement(const LabMaps& maps)
 {
   // VTK declares no normal then; the emission needs none.
@@ -148,9 +158,10 @@ bool replaceInShader(std::string& source, const std::vector<Replacement>& replac
   return lab;
 }
 
-LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
+LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig, const GridUniforms& grid)
 {
   LabUniformValues v;
+  v.grid = grid;
   for (const LightParameters& light : rig.directional)
   {
     v.dirDirection.push_back(floats(light.direction));
@@ -158,8 +169,9 @@ LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
     v.dirAmbient.push_back(float(light.ambient));
     v.dirSpecular.push_back(float(light.specular));
   }
-  for (const LightParameters& light : rig.point)
+  for (int i = 0; i < rig.unrolledPointLights(); ++i)
   {
+    const LightParameters& light = rig.point[i];
     const Attenuation& k = light.attenuation;
     v.pointPosition.push_back(floats(light.position));
     v.pointColour.push_back(floats(light.colour));
@@ -184,10 +196,6 @@ LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
     v.spotCosInner.push_back(float(std::cos(vtkMath::RadiansFromDegrees(light.innerCone))));
     v.spotCosOuter.push_back(float(std::cos(vtkMath::RadiansFromDegrees(light.outerCone))));
   }
-  for (auto* values : { &v.pointPosition, &v.pointColour, &v.pointAttenuation })
-  {
-    values->resize(maxPointLights);
-  }
   for (auto* values : { &v.spotPosition, &v.spotDirection, &v.spotColour, &v.spotAttenuation })
   {
     values->resize(maxSpotLights);
@@ -196,10 +204,14 @@ LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig)
   {
     values->resize(maxSpotLights);
   }
+  for (auto* values : { &v.pointPosition, &v.pointColour, &v.pointAttenuation })
+  {
+    values->resize(maxUnrolledPointLights);
+  }
+  v.pointAmbient.resize(maxUnrolledPointLights);
+  v.pointSpecular.resize(maxUnrolledPointLights);
   v.dirAmbient.resize(maxDirectionalLights);
   v.dirSpecular.resize(maxDirectionalLights);
-  v.pointAmbient.resize(maxPointLights);
-  v.pointSpecular.resize(maxPointLights);
   vtkProperty* property = actor->GetProperty();
   v.shininess = float(vtkLabShading::GetShininess(property));
   double ke[3];
