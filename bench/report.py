@@ -23,6 +23,12 @@ CURVES = {
     "triangles": ("bench_shading_scale.json", "triangles",
                   [("ShadingAgainstTriangles", "lab_ms", "lab shading"),
                    ("ShadingAgainstTriangles", "vtk_ms", "VTK's own shading")], "triangles", "frame time (ms)"),
+    "point lights (the Ogre3D table's range 7)": ("bench_many_lights.json", "lights",
+               [("ManyPointLights", "culled_ms", "tile-culled"), ("ManyPointLights", "unculled_ms", "unculled")],
+               "point lights over lab8", "frame time (ms)"),
+    "point lights (small lamps, Kq 2000)": ("bench_many_lights_lamps.json", "lights",
+               [("ManyPointLights", "culled_ms", "tile-culled"), ("ManyPointLights", "unculled_ms", "unculled")],
+               "point lights over lab8", "frame time (ms)"),
     "copies": ("bench_scatter.json", "copies",
                [("instanced", "real_time", "instanced (vtkLabInstancedMapper)"),
                 ("actors", "real_time", "an actor per copy")], "copies of the crate", "frame time (ms)"),
@@ -70,6 +76,11 @@ def machine():
             f"VTK {version('libvtk9.1')}, Mesa {version('libegl-mesa0')}, F3D {version('f3d')}")
 
 
+def quoted(text):
+    """A gnuplot string of the text."""
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
 def curve(folder, name, points, labels, xlabel, ylabel):
     """The curve's table, and its plot (NAME.dat and NAME.png) where gnuplot is installed."""
     if not points:
@@ -82,12 +93,12 @@ def curve(folder, name, points, labels, xlabel, ylabel):
     rows += [f"| {x:.0f} | " + " | ".join(f"{y[label]:.3g}" if label in y else "" for label in labels) + " |"
              for x, y in points]
     if shutil.which("gnuplot"):
-        lines = ", ".join(f"'{data}' using 1:{i + 2} with linespoints title \"{label}\" noenhanced"
+        lines = ", ".join(f"{quoted(str(data))} using 1:{i + 2} with linespoints title {quoted(label)} noenhanced"
                           for i, label in enumerate(labels))
-        script = (f"set terminal pngcairo size 800,500\nset output '{folder / slug}.png'\n"
-                  f"set logscale xy\nset grid\nset key left top\nset xlabel '{xlabel}' noenhanced\n"
-                  f"set ylabel '{ylabel}' noenhanced\nset title '{name}: {machine().split(';')[0]}' noenhanced\n"
-                  f"plot {lines}\n")
+        title = quoted(f"{name}: {machine().split(';')[0]}")
+        script = (f"set terminal pngcairo size 800,500\nset output {quoted(str(folder / slug) + '.png')}\n"
+                  f"set logscale xy\nset grid\nset key left top\nset xlabel {quoted(xlabel)} noenhanced\n"
+                  f"set ylabel {quoted(ylabel)} noenhanced\nset title {title} noenhanced\nplot {lines}\n")
         subprocess.run(["gnuplot"], input=script, text=True, check=True, stderr=subprocess.DEVNULL)
         rows.append(f"\n![{name}]({slug}.png)")
     return rows
