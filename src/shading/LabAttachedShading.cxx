@@ -9,6 +9,7 @@
 #include "LabLightRig.h"
 #include "LabShaderCode.h"
 #include "vtkLabLightGrid.h"
+#include "vtkLabPolyDataMapper.h"
 #include "vtkLabShading.h"
 
 #include <vtkActor.h>
@@ -40,7 +41,7 @@ public:
 
   vtkWeakPointer<vtkActor> Actor;
   vtkWeakPointer<vtkRenderer> Renderer;
-  lablight::ShadingModel Model = lablight::ShadingModel::BlinnPhong;
+  lablight::LabLook Look;
 
   // Before the props draw: the light counts and the maps are compiled in.
   void Execute(vtkObject*, unsigned long, void*) override
@@ -86,8 +87,9 @@ private:
   {
     this->Actor->GetMapper()->Update(); // so that the input's texture coordinates are known
     lablight::LabCodeSettings settings;
-    settings.model = this->Model;
-    settings.maps = this->Maps();
+    settings.model = this->Look.model;
+    settings.colorSpace = this->Look.colorSpace;
+    settings.maps = this->Look.maps ? this->Maps() : lablight::LabMaps{};
     settings.declareUniforms = false;
     const std::string declarations = lablight::lightingDeclarations(settings, rig);
     std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);
@@ -147,16 +149,39 @@ bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model
   {
     if (attached->Renderer == renderer)
     {
-      attached->Model = model;
+      attached->Look.model = model;
       return true;
     }
   }
   vtkNew<AttachedShading> shading;
   shading->Actor = actor;
   shading->Renderer = renderer;
-  shading->Model = model;
+  shading->Look.model = model;
   renderer->AddObserver(vtkCommand::StartEvent, shading);
   keys->Set(vtkLabShading::ATTACHED_SHADING(), shading);
   return true;
+}
+
+bool setLabLook(vtkActor* actor, const LabLook& look)
+{
+  if (auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
+  {
+    mapper->SetShadingModel(look.model);
+    mapper->SetUseMaps(look.maps);
+    mapper->SetColorSpace(look.colorSpace);
+    return true;
+  }
+  vtkInformation* keys = actor->GetPropertyKeys();
+  auto* attached = keys ? AttachedShading::SafeDownCast(keys->Get(vtkLabShading::ATTACHED_SHADING())) : nullptr;
+  if (attached)
+  {
+    attached->Look = look;
+  }
+  return attached != nullptr;
+}
+
+void setLabLook(vtkRenderer* renderer, const LabLook& look)
+{
+  forEachActor(renderer, [&look](vtkActor* actor) { setLabLook(actor, look); });
 }
 }

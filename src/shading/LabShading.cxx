@@ -135,16 +135,4 @@ void forEachActor(vtkRenderer* renderer, const std::function<void(vtkActor*)>& v
     visit(actor);
   }
 }
-
-void forEachLabMapper(vtkRenderer* renderer, const std::function<void(vtkLabPolyDataMapper*)>& change)
-{
-  forEachActor(renderer,
-    [&change](vtkActor* actor)
-    {
-      if (auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
-      {
-        change(mapper);
-      }
-    });
-}
 }

@@ -2,12 +2,12 @@
 #ifndef LabShading_h
 #define LabShading_h
 
+#include "LabColorSpace.h"
 #include "LabShadingModel.h"
 
 #include <functional>
 
 class vtkActor;
-class vtkLabPolyDataMapper;
 class vtkRenderer;
 
 namespace lablight
@@ -39,9 +39,20 @@ void setShadows(vtkRenderer* renderer, bool on, int resolution = 2048);
 /// Calls `visit` with each actor of the renderer, in the renderer's order.
 void forEachActor(vtkRenderer* renderer, const std::function<void(vtkActor*)>& visit);
 
-/// Calls `change` with the mapper of each actor drawn by a vtkLabPolyDataMapper (to switch
-/// the model or the maps of a whole scene).
-void forEachLabMapper(vtkRenderer* renderer, const std::function<void(vtkLabPolyDataMapper*)>& change);
+/// What the lab shading of an actor is compiled for, besides its lights and its material.
+struct LabLook
+{
+  ShadingModel model = ShadingModel::BlinnPhong;
+  bool maps = true; // false: every map's texel is 1
+  ColorSpace colorSpace = ColorSpace::Linear;
+};
+
+/// Sets the look of the actor's lab shading, whichever way it has it (a vtkLabPolyDataMapper
+/// or attached); false when it has none.
+bool setLabLook(vtkActor* actor, const LabLook& look);
+
+/// Sets the look of every actor of the renderer that has the lab shading.
+void setLabLook(vtkRenderer* renderer, const LabLook& look);
 }
 
 #endif

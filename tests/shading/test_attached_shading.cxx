@@ -89,6 +89,25 @@ TEST(AttachedShading, DrawsWhatTheLabMapperDraws)
   }
 }
 
+TEST(AttachedShading, TakesTheLookAsTheLabMapperDoes)
+{
+  // sRGB, and maps off: each changes the picture, and the attached shading follows the mapper.
+  for (const lablight::LabLook look : { lablight::LabLook{ lablight::ShadingModel::BlinnPhong, true, lablight::ColorSpace::SRGB },
+         lablight::LabLook{ lablight::ShadingModel::Phong, false, lablight::ColorSpace::Linear } })
+  {
+    auto mapper = view(lablight::ShadingModel::BlinnPhong, false);
+    auto attached = view(lablight::ShadingModel::BlinnPhong, true);
+    ASSERT_TRUE(mapper->window && attached->window);
+    const labtest::Image before = labtest::grab(attached->window);
+    EXPECT_TRUE(lablight::setLabLook(mapper->actor, look));
+    EXPECT_TRUE(lablight::setLabLook(attached->actor, look));
+    expectSame(*mapper, *attached, look.maps ? "srgb" : "no maps, phong");
+    EXPECT_GT(labtest::maxChannelDifference(before, labtest::grab(attached->window)), 20) << "the look changed it";
+  }
+  vtkNew<vtkActor> bare;
+  EXPECT_FALSE(lablight::setLabLook(bare, {})) << "no lab shading to set";
+}
+
 TEST(AttachedShading, FollowsTheLightsFromFrameToFrame)
 {
   auto mapper = view(lablight::ShadingModel::BlinnPhong, false);

@@ -203,8 +203,7 @@ TEST(BeyondTheLab, SRGBColourSpace)
       r->AddActor(labtest::featureActor(labtest::featureQuad(), kd));
     });
   ASSERT_TRUE(scene.window);
-  lablight::forEachLabMapper(
-    scene.renderer, [](vtkLabPolyDataMapper* mapper) { mapper->SetColorSpace(lablight::ColorSpace::SRGB); });
+  lablight::setLabLook(scene.renderer, { lablight::ShadingModel::BlinnPhong, true, lablight::ColorSpace::SRGB });
   const Image image = labtest::grab(scene.window);
   labref::Material material;
   material.base = glm::dvec3(decode(kd.x), decode(kd.y), decode(kd.z));

@@ -6,7 +6,6 @@
 #include "LabLights.h"
 #include "LabShading.h"
 #include "vtkLabInstancedMapper.h"
-#include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -377,12 +376,7 @@ BuiltScene buildScene(
     std::any_of(built.specs.begin(), built.specs.end(), [](const LightParameters& l) { return l.shadows; });
   setShadows(renderer, built.shadows);
   built.colorSpace = scene.colorSpace.value_or(ColorSpace::Linear);
-  forEachLabMapper(renderer,
-    [maps, &built](vtkLabPolyDataMapper* mapper)
-    {
-      mapper->SetUseMaps(maps);
-      mapper->SetColorSpace(built.colorSpace);
-    });
+  setLabLook(renderer, { built.model, maps, built.colorSpace });
   for (vtkActor* markerActor : built.markers)
   {
     if (markerActor)
@@ -418,11 +412,7 @@ void rebuildData(
     actor->SetUserMatrix(data.matrix);
     renderer->AddActor(actor);
     applyLabShading(actor, model);
-    if (auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper()))
-    {
-      mapper->SetUseMaps(maps);
-      mapper->SetColorSpace(colorSpace);
-    }
+    setLabLook(actor, { model, maps, colorSpace });
   }
   if (rebuilt.scalarBar)
   {

@@ -5,7 +5,6 @@
 #include "LabRender.h"
 #include "LabShading.h"
 #include "LabSnapshot.h"
-#include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
 #include <vtkImageData.h>
@@ -71,21 +70,21 @@ LabViewer::LabViewer(vtkRenderer* renderer, BuiltScene scene, CameraSpec camera)
 void LabViewer::setShading(ShadingModel model)
 {
   this->Model = model;
-  forEachLabMapper(this->Renderer, [model](vtkLabPolyDataMapper* mapper) { mapper->SetShadingModel(model); });
+  setLabLook(this->Renderer, this->look());
   this->refresh();
 }
 
 void LabViewer::setMaps(bool on)
 {
   this->Maps = on;
-  forEachLabMapper(this->Renderer, [on](vtkLabPolyDataMapper* mapper) { mapper->SetUseMaps(on); });
+  setLabLook(this->Renderer, this->look());
   this->refresh();
 }
 
 void LabViewer::setColorSpace(ColorSpace space)
 {
   this->Scene.colorSpace = space;
-  forEachLabMapper(this->Renderer, [space](vtkLabPolyDataMapper* mapper) { mapper->SetColorSpace(space); });
+  setLabLook(this->Renderer, this->look());
   this->refresh();
 }
 

@@ -4,6 +4,7 @@
 #define LabViewer_h
 
 #include "LabSceneBuilder.h"
+#include "LabShading.h"
 #include "LabShadingModel.h"
 
 #include <vtkNew.h>
@@ -71,6 +72,7 @@ public:
 
 private:
   void refresh(); // writes the legend again
+  LabLook look() const { return { this->Model, this->Maps, this->Scene.colorSpace }; }
   // Every data object drawn with `change` applied to its look, where it fits its data.
   void relook(const std::function<void(DataLook&)>& change);
 
