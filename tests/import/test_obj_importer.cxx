@@ -46,6 +46,19 @@ protected:
     fs::create_directories((this->Folder / name).parent_path());
     labtest::writePng(picture, (this->Folder / name).string());
   }
+
+  // A 2x2 PNG of `components` channels (1 grey, 4 RGBA), every one `value`.
+  void uniformImage(const std::string& name, int components, std::uint8_t value)
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(2, 2, 1);
+    image->AllocateScalars(VTK_UNSIGNED_CHAR, components);
+    std::fill_n(static_cast<std::uint8_t*>(image->GetScalarPointer()), 4 * components, value);
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName((this->Folder / name).string().c_str());
+    writer->Write();
+  }
 };
 
 std::array<double, 3> colour(const double* c)
@@ -115,14 +128,7 @@ TEST_F(ObjImporter, NsAbove128ReachesTheLab)
 // showed through, though the material's d is 1.
 TEST_F(ObjImporter, AnOpaqueMaterialStaysOpaqueWithATranslucentMap)
 {
-  vtkNew<vtkImageData> rgba;
-  rgba->SetDimensions(2, 2, 1);
-  rgba->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
-  std::fill_n(static_cast<std::uint8_t*>(rgba->GetScalarPointer()), 16, std::uint8_t(100));
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(rgba);
-  writer->SetFileName((this->Folder / "alpha.png").string().c_str());
-  writer->Write();
+  this->uniformImage("alpha.png", 4, 100);
   this->write("m.mtl", "newmtl opaque\nmap_Kd alpha.png\nnewmtl glass\nd 0.5\nmap_Kd alpha.png\n");
   auto importer =
     this->importText(std::string("mtllib m.mtl\n") + square + "usemtl opaque\nf 1 2 3\nusemtl glass\nf 1 3 4\n");
@@ -222,14 +228,7 @@ TEST_F(ObjImporter, MapsGoUnderTheLabsSamplerNames)
 TEST_F(ObjImporter, NormalAndHeightMaps)
 {
   this->image("norm.png", 200);
-  vtkNew<vtkImageData> grey;
-  grey->SetDimensions(2, 2, 1);
-  grey->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  std::fill_n(static_cast<std::uint8_t*>(grey->GetScalarPointer()), 4, std::uint8_t(128));
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(grey);
-  writer->SetFileName((this->Folder / "height.png").string().c_str());
-  writer->Write();
+  this->uniformImage("height.png", 1, 128);
   this->write("m.mtl", "newmtl flat\nnorm norm.png\nnewmtl height\nbump height.png\n");
   auto noTexCoords = this->importText(std::string("mtllib m.mtl\n") + square + "usemtl flat\nf 1 2 3\n");
   ASSERT_EQ(noTexCoords->GetImportedActors().size(), 1u) << noTexCoords->GetErrorMessage();
