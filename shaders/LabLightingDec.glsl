@@ -21,12 +21,13 @@ uniform vec3 labPointAttenuation[LAB_MAX_UNROLLED_POINT_LIGHTS]; // Kc, Kl, Kq
 uniform float labPointAmbient[LAB_MAX_UNROLLED_POINT_LIGHTS];
 uniform float labPointSpecular[LAB_MAX_UNROLLED_POINT_LIGHTS];
 // More point lights: vtkLabLightGrid's textures (src/shading/private/LabTileGrid.h says what they hold).
-uniform sampler2D labPointLights; // 3 texels a light: position, radius; colour, ambient; Kc Kl Kq, specular
-uniform sampler2D labTileLists;   // per 16-pixel tile: its first index and its count
-uniform sampler2D labTileIndices; // the lights of each tile
+uniform sampler2D labPointLights; // 3 texels a light: position; colour, ambient; Kc Kl Kq, specular
+uniform sampler2D labTileLists;   // per cluster (16-pixel tile and depth slice): first index, count
+uniform sampler2D labTileIndices; // the lights of each cluster
 uniform mat4 labProjection;       // eye to clip, for the fragment's tile
 uniform vec2 labTileScale;        // NDC's [0, 1] to tiles
-uniform vec2 labTileCount;
+uniform vec3 labTileCount;        // tiles across and up, depth slices
+uniform vec2 labSlicing;          // slice = floor(log(depth) * x + y)
 uniform vec3 labSpotPosition[LAB_MAX_SPOT_LIGHTS];
 uniform vec3 labSpotDirection[LAB_MAX_SPOT_LIGHTS]; // its axis, the way it shines
 uniform vec3 labSpotColour[LAB_MAX_SPOT_LIGHTS];

@@ -47,25 +47,22 @@
       labPointAmbient[i], labPointSpecular[i], 1.0, labN, labV, labN_s);
   }
 #else
-  // The point lights that can reach this fragment's tile, each cut beyond its culling radius
-  // (README, "Many lights"), where it adds less than the bound.
+  // The point lights of this fragment's cluster: all but the faintest there, which add up to
+  // under the bound (README, "Many lights").
   vec4 labClip = labProjection * vec4(labP, 1.0);
-  vec2 labTileXY = clamp(floor((labClip.xy / labClip.w * 0.5 + 0.5) * labTileScale), vec2(0.0), labTileCount - 1.0);
-  vec2 labList = texelFetch(labTileLists, ivec2(labTileXY), 0).rg;
+  vec2 labTileXY = clamp(floor((labClip.xy / labClip.w * 0.5 + 0.5) * labTileScale), vec2(0.0), labTileCount.xy - 1.0);
+  float labSlice = clamp(floor(log(max(-labP.z, 1e-30)) * labSlicing.x + labSlicing.y), 0.0, labTileCount.z - 1.0);
+  vec2 labList = texelFetch(labTileLists, ivec2(labTileXY + vec2(0.0, labTileCount.y * labSlice)), 0).rg;
   for (int j = 0; j < int(labList.y); ++j)
   {
     int e = int(labList.x) + j;
     int i = int(texelFetch(labTileIndices, ivec2(e % LAB_INDEX_ROW, e / LAB_INDEX_ROW), 0).r);
-    vec4 place = texelFetch(labPointLights, ivec2(0, i), 0);
-    vec3 toLight = place.xyz - labP;
+    vec3 toLight = texelFetch(labPointLights, ivec2(0, i), 0).xyz - labP;
     float d = length(toLight);
-    if (d < place.w)
-    {
-      vec4 colour = texelFetch(labPointLights, ivec2(1, i), 0);
-      vec4 k = texelFetch(labPointLights, ivec2(2, i), 0);
-      labAddLight(labTerms, toLight / d, labAttenuation(k.xyz, d) * labDecode(colour.rgb), colour.a, k.w, 1.0, labN,
-        labV, labN_s);
-    }
+    vec4 colour = texelFetch(labPointLights, ivec2(1, i), 0);
+    vec4 k = texelFetch(labPointLights, ivec2(2, i), 0);
+    labAddLight(labTerms, toLight / d, labAttenuation(k.xyz, d) * labDecode(colour.rgb), colour.a, k.w, 1.0, labN,
+      labV, labN_s);
   }
 #endif
   for (int i = 0; i < LAB_SPOT_LIGHTS; ++i)

@@ -1,6 +1,6 @@
 // Many point lights (README, "Many lights"): the culling radius against the contract's CPU
-// reference, the tiles a light's sphere reaches, and lab8 under 64 lights drawn with the
-// tiles against every light listed everywhere, pixel for pixel.
+// reference, what the clusters leave out against the bound, and lab8 under 64 lights drawn
+// with the clusters against every light everywhere.
 #include "LabLightCulling.h"
 #include "LabLightingReference.h"
 #include "LabLights.h"
@@ -16,8 +16,10 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include <glm/gtc/type_ptr.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -98,15 +100,26 @@ std::array<double, 16> projectionOf(vtkCamera* camera, int width, int height)
   return out;
 }
 
-std::vector<float> sphere(const glm::dvec3& centre, double radius)
+// The clusters the shader finds a fragment at eye position p in, as LabLightingImpl.glsl does.
+int clusterOf(const lablight::TileGrid& grid, const std::array<double, 16>& m, const glm::dvec3& p, int width, int height)
 {
-  return { float(centre.x), float(centre.y), float(centre.z), float(radius), 1, 1, 1, 0.2f, 1, 0, 1, 0.5f };
+  double clip[4];
+  for (int r = 0; r < 4; ++r)
+  {
+    clip[r] = m[r * 4] * p.x + m[r * 4 + 1] * p.y + m[r * 4 + 2] * p.z + m[r * 4 + 3];
+  }
+  const auto tile = [&grid](double ndc, int pixels, int tiles)
+  { return int(std::clamp(std::floor((ndc * 0.5 + 0.5) * pixels / grid.tileSize), 0.0, tiles - 1.0)); };
+  const int x = tile(clip[0] / clip[3], width, grid.tilesX), y = tile(clip[1] / clip[3], height, grid.tilesY);
+  const double slice = std::floor(std::log(std::max(-p.z, 1e-30)) * grid.sliceScale + grid.sliceBias);
+  const int s = int(std::clamp(slice, 0.0, grid.slices - 1.0));
+  return (s * grid.tilesY + y) * grid.tilesX + x;
 }
 
-bool lists(const lablight::TileGrid& grid, int tile, int light)
+bool lists(const lablight::TileGrid& grid, int cluster, int light)
 {
-  const int first = int(grid.tiles[2 * tile]);
-  for (int j = 0; j < int(grid.tiles[2 * tile + 1]); ++j)
+  const int first = int(grid.tiles[2 * cluster]);
+  for (int j = 0; j < int(grid.tiles[2 * cluster + 1]); ++j)
   {
     if (int(grid.indices[first + j]) == light)
     {
@@ -116,76 +129,68 @@ bool lists(const lablight::TileGrid& grid, int tile, int light)
   return false;
 }
 
-// Points inside each sphere, projected as the shader does: their tile must list its light;
-// and a small sphere leaves most tiles out.
-TEST(TileGrid, EveryPixelASphereReachesListsItsLight)
+// At random points of the view, what the fragment's cluster leaves out, at the points' own
+// distances, adds up to under the bound; and the clusters leave out most of the lamps.
+TEST(TileGrid, WhatAClusterLeavesOutAddsUpToUnderTheBound)
 {
   constexpr int width = 500, height = 300;
   for (int kind : { 0, 1, 2 }) // perspective, parallel, perspective off its axis
   {
-    vtkNew<vtkCamera> camera;
-    camera->SetParallelProjection(kind == 1);
-    camera->SetWindowCenter(kind == 2 ? 0.3 : 0, kind == 2 ? -0.2 : 0);
-    camera->SetParallelScale(6);
-    camera->SetClippingRange(0.1, 100);
-    const auto projection = projectionOf(camera, width, height);
-    std::mt19937 random(3);
-    std::uniform_real_distribution<double> u(-1, 1);
-    std::vector<float> lights;
-    std::vector<glm::dvec4> spheres;
-    for (int i = 0; i < 40; ++i)
+    for (const CullingBound bound : { CullingBound{}, CullingBound{ 2.5, lablight::ColorSpace::SRGB, 1 } })
     {
-      const glm::dvec4 s(12 * u(random), 7 * u(random), -16 + 14 * u(random), 0.3 + std::abs(2 * u(random)));
-      spheres.push_back(s);
-      const std::vector<float> texels = sphere(glm::dvec3(s), s.w);
-      lights.insert(lights.end(), texels.begin(), texels.end());
-    }
-    const lablight::TileGrid grid =
-      lablight::buildTileGrid(lights, projection, width, height, lablight::CullingMode::Tiles);
-    const int tiles = grid.tilesX * grid.tilesY;
-    int listed = 0;
-    for (size_t i = 0; i < spheres.size(); ++i)
-    {
-      for (int sample = 0; sample < 400; ++sample)
+      vtkNew<vtkCamera> camera;
+      camera->SetParallelProjection(kind == 1);
+      camera->SetWindowCenter(kind == 2 ? 0.3 : 0, kind == 2 ? -0.2 : 0);
+      camera->SetParallelScale(6);
+      camera->SetClippingRange(0.5, 40);
+      const auto projection = projectionOf(camera, width, height);
+      std::mt19937 random(3);
+      std::uniform_real_distribution<double> u(-1, 1);
+      std::vector<LightParameters> lights;
+      for (int i = 0; i < 60; ++i)
       {
-        const glm::dvec3 p =
-          glm::dvec3(spheres[i]) + 0.999 * spheres[i].w * glm::normalize(glm::dvec3(u(random), u(random), u(random)));
-        double clip[4];
-        for (int r = 0; r < 4; ++r)
-        {
-          clip[r] =
-            projection[r * 4] * p.x + projection[r * 4 + 1] * p.y + projection[r * 4 + 2] * p.z + projection[r * 4 + 3];
-        }
-        const double x = (clip[0] / clip[3] * 0.5 + 0.5) * width / grid.tileSize;
-        const double y = (clip[1] / clip[3] * 0.5 + 0.5) * height / grid.tileSize;
-        if (clip[3] <= 0 || x < 0 || y < 0 || x >= grid.tilesX || y >= grid.tilesY)
-        {
-          continue; // off the screen
-        }
-        ASSERT_TRUE(lists(grid, int(y) * grid.tilesX + int(x), int(i)))
-          << "sphere " << i << " reaches tile " << int(x) << ", " << int(y) << " that does not list it";
+        const glm::dvec3 p(12 * u(random), 7 * u(random), -16 + 14 * u(random));
+        lights.push_back(lablight::pointLight({ p.x, p.y, p.z }, i % 10 == 9 ? ogre7 : lamp,
+          { 0.6 + 0.4 * u(random), 0.5, 0.2 }, 0.05, 0.5));
       }
+      lights.push_back(lablight::pointLight({ 0, 0, -0.3 }, ogre100, { 1, 1, 1 })); // at the eye
+      lights.push_back(lablight::pointLight({ 0, 0, 30 }, lamp, { 1, 1, 1 }));      // behind it
+      const lablight::TileGrid grid = lablight::buildTileGrid(lights, bound, projection, width, height,
+        lablight::CullingMode::Tiles);
+      EXPECT_EQ(grid.slices, lablight::depthSlices);
+      const glm::dmat4 toEye = glm::inverse(glm::transpose(glm::make_mat4(projection.data())));
+      const double threshold = lablight::cullingThreshold({ bound.materialMax, bound.space, 1 });
+      double most = 0;
+      for (int sample = 0; sample < 20000; ++sample)
+      {
+        const glm::dvec4 eye = toEye * glm::dvec4(u(random), u(random), u(random), 1);
+        const glm::dvec3 p = glm::dvec3(eye) / eye.w;
+        const int cluster = clusterOf(grid, projection, p, width, height);
+        double left = 0;
+        for (size_t i = 0; i < lights.size(); ++i)
+        {
+          const lablight::Vec3& c = lights[i].position;
+          left += lists(grid, cluster, int(i))
+            ? 0.0
+            : lablight::maxContribution(lights[i], glm::distance(p, glm::dvec3(c[0], c[1], c[2])), bound);
+        }
+        most = std::max(most, left);
+        ASSERT_LT(left, threshold) << "camera " << kind << ", cluster " << cluster << " at " << p.x << " " << p.y
+                                   << " " << p.z;
+      }
+      int listed = 0;
+      for (size_t t = 0; t < grid.tiles.size(); t += 2)
+      {
+        listed += int(grid.tiles[t + 1]);
+      }
+      const double clusters = grid.tiles.size() / 2.0;
+      // sRGB's bound with bright materials is 13 x 2.5^2.2 times finer: it keeps more.
+      const double keep = bound.space == lablight::ColorSpace::Linear ? 1.0 / 6 : 2.0 / 3;
+      EXPECT_LT(listed / clusters, keep * lights.size()) << "the clusters cull too little";
+      EXPECT_GT(most, threshold / 4) << "the clusters cull too much of what they may";
+      std::printf("camera %d: %.1f lights a cluster of %zu; most left out %.2g of %.2g\n", kind, listed / clusters,
+        lights.size(), most, threshold);
     }
-    for (int t = 0; t < tiles; ++t)
-    {
-      listed += int(grid.tiles[2 * t + 1]);
-    }
-    EXPECT_LT(listed, tiles * int(spheres.size()) / 4) << "the tiles cull too little";
-  }
-}
-
-TEST(TileGrid, ASphereReachingBehindTheEyeCoversEveryTileAndOneBehindItNone)
-{
-  vtkNew<vtkCamera> camera;
-  const auto projection = projectionOf(camera, 320, 200);
-  std::vector<float> lights = sphere({ 0, 0, -0.5 }, 1.0);
-  const std::vector<float> behind = sphere({ 3, 0, 4 }, 1.0);
-  lights.insert(lights.end(), behind.begin(), behind.end());
-  const lablight::TileGrid grid = lablight::buildTileGrid(lights, projection, 320, 200, lablight::CullingMode::Tiles);
-  for (int t = 0; t < grid.tilesX * grid.tilesY; ++t)
-  {
-    EXPECT_TRUE(lists(grid, t, 0));
-    EXPECT_FALSE(lists(grid, t, 1));
   }
 }
 
@@ -193,17 +198,13 @@ TEST(TileGrid, ASphereReachingBehindTheEyeCoversEveryTileAndOneBehindItNone)
 TEST(TileGrid, HugeImagesUnderManyLightsGetLargerTiles)
 {
   vtkNew<vtkCamera> camera;
-  std::vector<float> lights;
-  for (int i = 0; i < lablight::maxPointLights; ++i)
-  {
-    const std::vector<float> texels = sphere({ 0, 0, -5 }, 1e30);
-    lights.insert(lights.end(), texels.begin(), texels.end());
-  }
-  const lablight::TileGrid grid =
-    lablight::buildTileGrid(lights, projectionOf(camera, 8192, 8192), 8192, 8192, lablight::CullingMode::Tiles);
+  const std::vector<LightParameters> lights(
+    lablight::maxPointLights, lablight::pointLight({ 0, 0, -5 }, { 1, 0, 0 }, { 1, 1, 1 })); // never fade
+  const lablight::TileGrid grid = lablight::buildTileGrid(
+    lights, {}, projectionOf(camera, 8192, 8192), 8192, 8192, lablight::CullingMode::Tiles);
   EXPECT_GT(grid.tileSize, lablight::tileSize);
   EXPECT_LE(grid.indices.size(), size_t(lablight::maxIndices));
-  EXPECT_EQ(grid.tiles.back(), float(lablight::maxPointLights)) << "the last tile lists every light";
+  EXPECT_EQ(grid.tiles.back(), float(lablight::maxPointLights)) << "the last cluster lists every light";
 }
 
 // lab8 (its directional light kept) under 64 small lamps of finite range, in-process, drawn
@@ -244,30 +245,28 @@ struct Lab8
   }
 };
 
-// Tiles against every light everywhere (=cut) pixel for pixel; against the contract itself
-// (=off, no light cut) within a step: what was cut adds up to under 0.5/255 a channel of
-// the output (in sRGB too), so 8-bit rounding moves some pixels by one.
+// The clusters against the contract itself (=off, every light everywhere) within a step: what
+// they leave out adds up to under 0.5/255 a channel of the output (in sRGB too), so 8-bit
+// rounding moves some pixels by one.
 void expectCulledAsUnculled(lablight::ColorSpace space)
 {
   Lab8 lab8(space);
   ASSERT_TRUE(lab8.window);
   const labtest::Image tiles = lab8.render("tiles");
-  const labtest::Image cut = lab8.render("cut");
   const labtest::Image off = lab8.render("off");
   ASSERT_EQ(tiles.width, 400);
   EXPECT_GT(labtest::luminanceDeviation(tiles), 5.0) << "blank";
-  EXPECT_EQ(labtest::maxChannelDifference(tiles, cut), 0);
   EXPECT_LE(labtest::maxChannelDifference(tiles, off), 1);
   EXPECT_LT(labtest::fractionDifferent(tiles, off, 0), 0.05);
   std::printf("tiles against off: %g of the pixels differ\n", labtest::fractionDifferent(tiles, off, 0));
 }
 
-TEST(ManyLights, Lab8Under64LightsIsTheSameCulledByTilesPixelForPixel)
+TEST(ManyLights, Lab8Under64LightsIsTheSameCulledWithinAStep)
 {
   expectCulledAsUnculled(lablight::ColorSpace::Linear);
 }
 
-TEST(ManyLights, Lab8InSrgbUnder64LightsIsTheSameCulledByTilesPixelForPixel)
+TEST(ManyLights, Lab8InSrgbUnder64LightsIsTheSameCulledWithinAStep)
 {
   expectCulledAsUnculled(lablight::ColorSpace::SRGB);
 }

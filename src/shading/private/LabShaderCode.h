@@ -130,9 +130,11 @@ void setLabUniforms(Target* target, const LabUniformValues& v)
   target->SetUniformi("labTileLists", v.grid.tileLists);
   target->SetUniformi("labTileIndices", v.grid.tileIndices);
   matrix("labProjection", v.grid.projection);
-  std::array<float, 2> scale = v.grid.tileScale, count = v.grid.tileCount;
+  std::array<float, 2> scale = v.grid.tileScale, slicing = v.grid.slicing;
+  std::array<float, 3> count = v.grid.tileCount;
   target->SetUniform2f("labTileScale", scale.data());
-  target->SetUniform2f("labTileCount", count.data());
+  target->SetUniform3f("labTileCount", count.data());
+  target->SetUniform2f("labSlicing", slicing.data());
 }
 }
 

@@ -1,5 +1,6 @@
-// The screen's tiles and the point lights that can reach each, built on the CPU when the lights
-// or the view change, and read by the lab's shader from textures (vtkLabLightGrid).
+// The view cut into clusters (16-pixel tiles, each sliced in depth) and the point lights each
+// must draw, built on the CPU when the lights or the view change, and read by the lab's
+// shader from textures (vtkLabLightGrid).
 #ifndef LabTileGrid_h
 #define LabTileGrid_h
 
@@ -11,42 +12,45 @@
 
 namespace lablight
 {
-/// LABLIGHT_LIGHT_CULLING: "tiles" (unset: the default), "cut" (each light cut at its radius
-/// but listed in every tile: the tiles' lists must change nothing against it), "off" (every
-/// light everywhere: the contract itself).
+/// LABLIGHT_LIGHT_CULLING: "tiles" (unset: the default) or "off" (every light everywhere: the
+/// contract itself).
 enum class CullingMode
 {
   Tiles,
-  Cut,
   Off,
 };
 CullingMode cullingModeFromEnvironment();
 
 constexpr int tileSize = 16;                // pixels a side, unless the lists would overflow maxIndices
+constexpr int depthSlices = 16;             // per tile, between the near and far planes
 constexpr int indexRow = 1024;              // the index texture's width
 constexpr int maxIndices = indexRow * 8192; // 8192 rows: within what Mesa and GPUs allow
-constexpr int texelsPerLight = 3;           // position and radius; colour and ambient; Kc, Kl, Kq and specular
+constexpr int texelsPerLight = 3;           // position; colour and ambient; Kc, Kl, Kq and specular
 
 struct TileGrid
 {
-  int tileSize = lablight::tileSize; // doubled until every light in every tile fits maxIndices
+  int tileSize = lablight::tileSize; // doubled until every light in every cluster fits maxIndices
   int tilesX = 1;
   int tilesY = 1;
+  int slices = 1;
+  // A fragment at eye depth z > 0 is in slice floor(log(z) * sliceScale + sliceBias), clamped.
+  float sliceScale = 0;
+  float sliceBias = 0;
   std::vector<float> lights;  // texelsPerLight RGBA texels a light, a row each
-  std::vector<float> tiles;   // per tile, rows from the bottom: the first index and the count
-  std::vector<float> indices; // the tiles' lists one after another, indexRow a row
+  std::vector<float> tiles;   // per cluster, rows y + tilesY * slice from the bottom: first index, count
+  std::vector<float> indices; // the clusters' lists one after another, indexRow a row
 };
 
-/// The lights' texels: eye-space position and culling radius (1e30: never cut), colour and
-/// ambient strength, attenuation and specular strength.
-std::vector<float> pointLightTexels(
-  const std::vector<LightParameters>& points, const CullingBound& bound, CullingMode mode);
+/// The lights' texels: eye-space position, colour and ambient strength, attenuation and
+/// specular strength.
+std::vector<float> pointLightTexels(const std::vector<LightParameters>& points);
 
-/// Each light's culling sphere, from `lights` (pointLightTexels), as a screen rectangle through
-/// `projection` (eye to clip, row-major), appended to the lists of the tiles it covers; a
-/// sphere reaching behind the eye covers them all.
-TileGrid buildTileGrid(
-  std::vector<float> lights, const std::array<double, 16>& projection, int width, int height, CullingMode mode);
+/// The eye-space `points` for `projection` (eye to clip, row-major) and the image size. Each
+/// cluster lists every light except the faintest ones there: those whose most (maxContribution
+/// at the light's least distance to the cluster) adds up, over all the lights it leaves out, to
+/// under cullingThreshold of one light, 0.5/255 (bound.culledLights is not used).
+TileGrid buildTileGrid(const std::vector<LightParameters>& points, const CullingBound& bound,
+  const std::array<double, 16>& projection, int width, int height, CullingMode mode);
 }
 
 #endif

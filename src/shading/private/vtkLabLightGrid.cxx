@@ -48,7 +48,8 @@ void vtkLabLightGrid::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Size: " << this->Width << " x " << this->Height << "\n";
-  os << indent << "PointLights: " << this->Lights.size() / (4 * lablight::texelsPerLight) << "\n";
+  os << indent << "Clusters: " << this->Uniforms.tileCount[0] << " x " << this->Uniforms.tileCount[1] << " x "
+     << this->Uniforms.tileCount[2] << "\n";
 }
 
 vtkLabLightGrid* vtkLabLightGrid::Of(vtkRenderer* renderer)
@@ -77,10 +78,15 @@ lablight::GridUniforms vtkLabLightGrid::Prepare(
     renderer->GetActiveCamera()->GetProjectionTransformMatrix(double(width) / std::max(height, 1), -1, 1);
   std::array<double, 16> projection;
   std::copy(&m->Element[0][0], &m->Element[0][0] + 16, projection.begin());
-  const int fading = int(std::count_if(rig.point.begin(), rig.point.end(),
-    [](const lablight::LightParameters& l) { return l.attenuation.linear > 0 || l.attenuation.quadratic > 0; }));
+  const lablight::CullingBound bound{ materialMax(renderer), space, 1 };
+  std::vector<double> lights{ bound.materialMax, double(space) };
+  for (const lablight::LightParameters& l : rig.point)
+  {
+    lights.insert(lights.end(), { l.position[0], l.position[1], l.position[2], l.colour[0], l.colour[1], l.colour[2],
+                                  l.ambient, l.specular, l.attenuation.constant, l.attenuation.linear,
+                                  l.attenuation.quadratic });
+  }
   const lablight::CullingMode mode = lablight::cullingModeFromEnvironment();
-  std::vector<float> lights = lablight::pointLightTexels(rig.point, { materialMax(renderer), space, fading }, mode);
   if (lights != this->Lights || projection != this->Projection || width != this->Width || height != this->Height ||
     mode != this->Mode || !this->PointLights->GetHandle())
   {
@@ -89,7 +95,7 @@ lablight::GridUniforms vtkLabLightGrid::Prepare(
     this->Width = width;
     this->Height = height;
     this->Mode = mode;
-    this->Upload(renderer, lablight::buildTileGrid(std::move(lights), projection, width, height, mode));
+    this->Upload(renderer, lablight::buildTileGrid(rig.point, bound, projection, width, height, mode));
   }
   for (vtkTextureObject* texture : { this->PointLights.Get(), this->TileLists.Get(), this->TileIndices.Get() })
   {
@@ -113,7 +119,8 @@ void vtkLabLightGrid::Upload(vtkRenderer* renderer, const lablight::TileGrid& gr
     texture->SetContext(window);
   }
   this->PointLights->Create2DFromRaw(lablight::texelsPerLight, std::max(count, 1), 4, VTK_FLOAT, lights.data());
-  this->TileLists->Create2DFromRaw(grid.tilesX, grid.tilesY, 2, VTK_FLOAT, const_cast<float*>(grid.tiles.data()));
+  this->TileLists->Create2DFromRaw(
+    grid.tilesX, grid.tilesY * grid.slices, 2, VTK_FLOAT, const_cast<float*>(grid.tiles.data()));
   this->TileIndices->Create2DFromRaw(lablight::indexRow, int(grid.indices.size()) / lablight::indexRow, 1, VTK_FLOAT,
     const_cast<float*>(grid.indices.data()));
   for (int c = 0; c < 4; ++c)
@@ -124,7 +131,8 @@ void vtkLabLightGrid::Upload(vtkRenderer* renderer, const lablight::TileGrid& gr
     }
   }
   this->Uniforms.tileScale = { float(this->Width) / grid.tileSize, float(this->Height) / grid.tileSize };
-  this->Uniforms.tileCount = { float(grid.tilesX), float(grid.tilesY) };
+  this->Uniforms.tileCount = { float(grid.tilesX), float(grid.tilesY), float(grid.slices) };
+  this->Uniforms.slicing = { grid.sliceScale, grid.sliceBias };
 }
 
 void vtkLabLightGrid::Deactivate()

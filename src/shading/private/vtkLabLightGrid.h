@@ -1,4 +1,4 @@
-// vtkLabLightGrid: a renderer's point lights and tiles (LabTileGrid.h) as float textures,
+// vtkLabLightGrid: a renderer's point lights and clusters (LabTileGrid.h) as float textures,
 // shared by every actor the lab shades in it, through its mapper or attached.
 #ifndef vtkLabLightGrid_h
 #define vtkLabLightGrid_h
@@ -25,7 +25,8 @@ struct GridUniforms
   int tileIndices = 0;
   std::array<float, 16> projection{}; // eye to clip, column-major
   std::array<float, 2> tileScale{};   // NDC's [0, 1] to tiles
-  std::array<float, 2> tileCount{};
+  std::array<float, 3> tileCount{};   // tiles across and up, slices
+  std::array<float, 2> slicing{};     // TileGrid's sliceScale and sliceBias
 };
 }
 
@@ -58,7 +59,7 @@ private:
   vtkNew<vtkTextureObject> TileLists;
   vtkNew<vtkTextureObject> TileIndices;
   // What the textures hold now.
-  std::vector<float> Lights;
+  std::vector<double> Lights; // the lights and the bound
   std::array<double, 16> Projection{};
   int Width = 0;
   int Height = 0;
