@@ -47,48 +47,35 @@ std::vector<LightParameters> boundCases()
   return lights;
 }
 
-TEST(CullingRadius, AtTheRadiusTheMostALightGivesIsTheThreshold)
+TEST(CullingBound, IsHalfAStepOf8BitOutput)
 {
-  for (const LightParameters& light : boundCases())
-  {
-    for (const CullingBound bound : { CullingBound{}, CullingBound{ 2.5, lablight::ColorSpace::SRGB, 64 },
-           CullingBound{ 1, lablight::ColorSpace::Linear, 256 } })
-    {
-      const double r = lablight::cullingRadius(light, bound);
-      const double threshold = lablight::cullingThreshold(bound);
-      ASSERT_TRUE(r > 0 && std::isfinite(r));
-      EXPECT_LE(lablight::maxContribution(light, r, bound), threshold * (1 + 1e-12));
-      EXPECT_GT(lablight::maxContribution(light, 0.999 * r, bound), threshold);
-    }
-  }
-  EXPECT_DOUBLE_EQ(lablight::cullingThreshold({ 1, lablight::ColorSpace::Linear, 64 }), 0.5 / 255 / 64);
-  EXPECT_DOUBLE_EQ(lablight::cullingThreshold({ 1, lablight::ColorSpace::SRGB, 1 }), 0.5 / 255 / 12.92);
+  EXPECT_DOUBLE_EQ(lablight::cullingThreshold({ 2.5, lablight::ColorSpace::Linear }), 0.5 / 255);
+  EXPECT_DOUBLE_EQ(lablight::cullingThreshold({ 1, lablight::ColorSpace::SRGB }), 0.5 / 255 / 12.92);
 }
 
 // Where a light gives the most (N, L and V one direction, so N.L = k = 1), the contract's own
-// reference gives what the bound says: just inside the radius more than the threshold.
-TEST(CullingRadius, JustInsideItTheReferenceGivesWhatTheBoundSays)
+// reference gives what the bound says, at any distance.
+TEST(CullingBound, TheReferenceGivesTheMostALightCanGive)
 {
-  const CullingBound bound{ 1, lablight::ColorSpace::Linear, 16 };
+  int compared = 0;
   for (LightParameters light : boundCases())
   {
-    const double d = 0.99 * lablight::cullingRadius(light, bound);
-    const glm::dvec3 p(0, 0, -1);
-    light.position = { 0, 0, -1 + d };
-    labref::Lights lights;
-    lights.point.push_back(light);
-    const glm::dvec3 shaded = labref::shade(p, { 0, 0, 1 }, {}, lights, labref::Model::BlinnPhong);
-    EXPECT_NEAR(shaded.r, lablight::maxContribution(light, d, bound), 1e-12);
-    EXPECT_GT(shaded.r, lablight::cullingThreshold(bound));
+    for (double d : { 0.01, 0.5, 3.0, 40.0 })
+    {
+      const glm::dvec3 p(0, 0, -1);
+      light.position = { 0, 0, -1 + d };
+      labref::Lights lights;
+      lights.point.push_back(light);
+      const glm::dvec3 shaded = labref::shade(p, { 0, 0, 1 }, {}, lights, labref::Model::BlinnPhong);
+      const double most = lablight::maxContribution(light, d, {});
+      if (most < 1) // the reference clamps the colour at 1
+      {
+        EXPECT_NEAR(shaded.r, most, 1e-12);
+        ++compared;
+      }
+    }
   }
-}
-
-TEST(CullingRadius, LightsThatDoNotFadeAreNeverCulledAndTooFaintOnesAlways)
-{
-  const LightParameters steady = lablight::pointLight({ 0, 0, 0 }, { 1, 0, 0 }, { 0.01, 0.01, 0.01 });
-  EXPECT_TRUE(std::isinf(lablight::cullingRadius(steady, {})));
-  const LightParameters faint = lablight::pointLight({ 0, 0, 0 }, { 1e6, 0, 1 });
-  EXPECT_EQ(lablight::cullingRadius(faint, {}), 0.0);
+  EXPECT_GT(compared, 20);
 }
 
 // A camera's projection for a width x height image, row-major as vtkLabLightGrid takes it.
@@ -136,7 +123,7 @@ TEST(TileGrid, WhatAClusterLeavesOutAddsUpToUnderTheBound)
   constexpr int width = 500, height = 300;
   for (int kind : { 0, 1, 2 }) // perspective, parallel, perspective off its axis
   {
-    for (const CullingBound bound : { CullingBound{}, CullingBound{ 2.5, lablight::ColorSpace::SRGB, 1 } })
+    for (const CullingBound bound : { CullingBound{}, CullingBound{ 2.5, lablight::ColorSpace::SRGB } })
     {
       vtkNew<vtkCamera> camera;
       camera->SetParallelProjection(kind == 1);
@@ -159,7 +146,7 @@ TEST(TileGrid, WhatAClusterLeavesOutAddsUpToUnderTheBound)
         lablight::CullingMode::Tiles);
       EXPECT_EQ(grid.slices, lablight::depthSlices);
       const glm::dmat4 toEye = glm::inverse(glm::transpose(glm::make_mat4(projection.data())));
-      const double threshold = lablight::cullingThreshold({ bound.materialMax, bound.space, 1 });
+      const double threshold = lablight::cullingThreshold(bound);
       double most = 0;
       for (int sample = 0; sample < 20000; ++sample)
       {

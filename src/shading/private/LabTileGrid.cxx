@@ -1,6 +1,9 @@
 #include "LabTileGrid.h"
 
+#include <vtkSMPTools.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -9,116 +12,10 @@ namespace lablight
 {
 namespace
 {
-struct TileRect
-{
-  int x0, y0, x1, y1; // inclusive; x0 > x1: none
-};
-
-enum class Reach
-{
-  None,    // wholly behind the eye
-  All,     // around the eye or across its plane: its projection is unbounded
-  Bounded, // within lo..hi in NDC
-};
-
-// A plain perspective (VTK's camera without shear): clip w = -z.
-bool perspective(const std::array<double, 16>& m)
-{
-  return m[12] == 0 && m[13] == 0 && m[14] == -1 && m[15] == 0 && m[1] == 0 && m[4] == 0 && m[0] > 0 && m[5] > 0;
-}
-
-// The sphere's exact extent on each axis: the lines from the eye tangent to it, in the plane
-// of that axis and the view direction.
-Reach sphereBounds(const double c[3], double r, const std::array<double, 16>& m, double lo[2], double hi[2])
-{
-  if (c[2] >= r)
-  {
-    return Reach::None;
-  }
-  const double scale[2] = { m[0], m[5] };
-  const double shift[2] = { m[2], m[6] };
-  for (int axis = 0; axis < 2; ++axis)
-  {
-    const double length = std::hypot(c[axis], c[2]);
-    if (length <= r)
-    {
-      return Reach::All;
-    }
-    const double centre = std::atan2(c[axis], -c[2]);
-    const double half = std::asin(r / length);
-    if (centre + half >= M_PI / 2 || centre - half <= -M_PI / 2)
-    {
-      return Reach::All;
-    }
-    lo[axis] = scale[axis] * std::tan(centre - half) - shift[axis];
-    hi[axis] = scale[axis] * std::tan(centre + half) - shift[axis];
-  }
-  return Reach::Bounded;
-}
-
-// Other projections (parallel ones): the sphere's bounding box, projected.
-Reach boxBounds(const double c[3], double r, const std::array<double, 16>& m, double lo[2], double hi[2])
-{
-  lo[0] = lo[1] = 1e300;
-  hi[0] = hi[1] = -1e300;
-  int behind = 0;
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    const double p[3] = { c[0] + (corner & 1 ? r : -r), c[1] + (corner & 2 ? r : -r), c[2] + (corner & 4 ? r : -r) };
-    double clip[4];
-    for (int row = 0; row < 4; ++row)
-    {
-      clip[row] = m[row * 4] * p[0] + m[row * 4 + 1] * p[1] + m[row * 4 + 2] * p[2] + m[row * 4 + 3];
-    }
-    if (clip[3] <= 1e-9)
-    {
-      ++behind;
-      continue;
-    }
-    for (int axis = 0; axis < 2; ++axis)
-    {
-      lo[axis] = std::min(lo[axis], clip[axis] / clip[3]);
-      hi[axis] = std::max(hi[axis], clip[axis] / clip[3]);
-    }
-  }
-  return behind == 8 ? Reach::None : behind > 0 ? Reach::All : Reach::Bounded;
-}
-
-// The tiles a sphere covers once projected.
-TileRect coveredTiles(const double c[3], double r, const std::array<double, 16>& m, int width, int height, int tile,
-  int tilesX, int tilesY)
-{
-  const TileRect all{ 0, 0, tilesX - 1, tilesY - 1 };
-  double lo[2], hi[2];
-  const Reach reach = perspective(m) ? sphereBounds(c, r, m, lo, hi) : boxBounds(c, r, m, lo, hi);
-  if (reach != Reach::Bounded)
-  {
-    return reach == Reach::All ? all : TileRect{ 1, 0, 0, 0 };
-  }
-  // NDC to tiles as the shader maps them, a pixel wider each side for its float arithmetic.
-  const auto tileOf = [tile](double ndc, int pixels, double margin, int tiles)
-  {
-    const double t = std::floor(((ndc * 0.5 + 0.5) * pixels + margin) / tile);
-    return int(std::clamp(t, -1.0, double(tiles)));
-  };
-  TileRect rect{ tileOf(lo[0], width, -1, tilesX), tileOf(lo[1], height, -1, tilesY), tileOf(hi[0], width, 1, tilesX),
-    tileOf(hi[1], height, 1, tilesY) };
-  rect.x0 = std::max(rect.x0, 0);
-  rect.y0 = std::max(rect.y0, 0);
-  rect.x1 = std::min(rect.x1, tilesX - 1);
-  rect.y1 = std::min(rect.y1, tilesY - 1);
-  return rect.x0 > rect.x1 || rect.y0 > rect.y1 ? TileRect{ 1, 0, 0, 0 } : rect;
-}
-
 using Point = std::array<double, 3>;
 
-double distance(const Point& a, const Point& b)
-{
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
-
-// The distance from p to the segment ab.
-double segmentDistance(const Point& p, const Point& a, const Point& b)
+// The square of the distance from p to the segment ab.
+double segmentDistance2(const Point& p, const Point& a, const Point& b)
 {
   double ab = 0, ap = 0;
   for (int i = 0; i < 3; ++i)
@@ -127,7 +24,13 @@ double segmentDistance(const Point& p, const Point& a, const Point& b)
     ap += (p[i] - a[i]) * (b[i] - a[i]);
   }
   const double t = ab > 0 ? std::clamp(ap / ab, 0.0, 1.0) : 0.0;
-  return distance(p, { a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) });
+  double d2 = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double e = p[i] - a[i] - t * (b[i] - a[i]);
+    d2 += e * e;
+  }
+  return d2;
 }
 
 // The eye depths (-z) where the projection's NDC z is -1 and 1, on the view axis.
@@ -153,32 +56,12 @@ Point unproject(const std::array<double, 16>& m, double x, double y, double dept
   return { (b1 * a22 - a12 * b2) / det, (a11 * b2 - a21 * b1) / det, z };
 }
 
-// A cluster as the segment of its tile's middle ray through its slice, and how far from that
-// segment its corners, and so all of it, reach: a light is at least the distance to the
-// segment less that far from any point of it.
-struct Cluster
-{
-  Point a, b;
-  double reach = 0;
-};
-
 struct Slicing
 {
   int slices = 1;
   double scale = 0, bias = 0; // slice = floor(log(depth) * scale + bias), as the shader finds it
   double near = 0, far = 0;
   double margin = 0; // in slices: what the shader's float log may be off by, and more
-
-  // The slice of `depth`, or of a depth `margin` slices either way (side -1 or 1).
-  int of(double depth, int side) const
-  {
-    if (slices == 1)
-    {
-      return 0;
-    }
-    const double at = std::log(std::max(depth, 1e-300)) * scale + bias + side * margin;
-    return int(std::clamp(std::floor(at), 0.0, slices - 1.0));
-  }
 
   // The depths of slice s, `margin` wider each side.
   std::array<double, 2> depths(int s) const
@@ -209,11 +92,200 @@ Slicing slicing(const std::array<double, 16>& projection)
   return s;
 }
 
+struct Cluster
+{
+  Point a, b;
+  double reach = 0;
+};
+
+// A cell of the view (a tile's column, or a cluster) as the segment of its tile's middle ray
+// through its depths, and how far from that segment its corners, and so all of it, reach: a
+// light is at least the distance to the segment less that far from any point of it.
+struct Cell
+{
+  Point a, b;
+  double reach = 0;
+
+  double distance(const Vec3& p) const
+  {
+    return std::max(0.0, std::sqrt(segmentDistance2({ p[0], p[1], p[2] }, a, b)) - reach);
+  }
+};
+
+// Tile (x, y) of `tile` pixels between the eye depths `depth`.
+Cell cellAt(const std::array<double, 16>& m, int tile, int width, int height, int x, int y,
+  const std::array<double, 2>& depth)
+{
+  // The tile in NDC, a pixel wider each side for the shader's float arithmetic.
+  const auto ndc = [](double pixel, int pixels) { return 2.0 * pixel / pixels - 1.0; };
+  const double x0 = ndc(x * tile - 1.0, width), x1 = ndc((x + 1) * tile + 1.0, width);
+  const double y0 = ndc(y * tile - 1.0, height), y1 = ndc((y + 1) * tile + 1.0, height);
+  Cell cell;
+  cell.a = unproject(m, (x0 + x1) / 2, (y0 + y1) / 2, depth[0]);
+  cell.b = unproject(m, (x0 + x1) / 2, (y0 + y1) / 2, depth[1]);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const Point p = unproject(m, corner & 1 ? x1 : x0, corner & 2 ? y1 : y0, depth[corner & 4 ? 1 : 0]);
+    cell.reach = std::max(cell.reach, std::sqrt(segmentDistance2(p, cell.a, cell.b)));
+  }
+  return cell;
+}
+
 struct Candidate
 {
-  double most; // maxContribution at the light's least distance to the cluster
+  double most; // maxContribution at the light's least distance to the cell
   int light;
 };
+
+// Leaves out the faintest candidates while what is left out stays under `budget`: moves them
+// to the front; returns the first kept one and what was left out. A selection, halving the
+// range each time, in place of a sort.
+std::pair<std::vector<Candidate>::iterator, double> leaveOutFaintest(std::vector<Candidate>& candidates, double budget)
+{
+  auto first = candidates.begin(), last = candidates.end();
+  double amount = 0;
+  while (first != last)
+  {
+    const auto middle = first + (last - first) / 2;
+    std::nth_element(first, middle, last, [](const Candidate& a, const Candidate& b) { return a.most < b.most; });
+    double lower = middle->most;
+    for (auto c = first; c != middle; ++c)
+    {
+      lower += c->most;
+    }
+    if (amount + lower < budget)
+    {
+      amount += lower; // the middle one and all fainter are left out
+      first = middle + 1;
+    }
+    else
+    {
+      last = middle; // the middle one and all brighter are kept
+    }
+  }
+  return { first, amount };
+}
+
+// What buildTileGrid shares among the tiles.
+struct Culling
+{
+  const std::vector<LightParameters>& points;
+  const CullingBound& bound;
+  const std::array<double, 16>& projection;
+  int width, height;
+  Slicing slicing;
+  double threshold = 0;      // the whole bound
+  std::vector<int> fading;   // the lights that fade
+  std::vector<int> steady;   // the others (with culling off, every light): listed everywhere
+  std::vector<double> peaks; // each light's peakContribution
+};
+
+double most(const Culling& c, int light, double d)
+{
+  const Attenuation& k = c.points[light].attenuation;
+  return c.peaks[light] / (k.constant + k.linear * d + k.quadratic * d * d);
+}
+
+// One row of tiles' clusters: per cluster (x fastest, then the slice) its first index into
+// `indices` and its count.
+struct Row
+{
+  std::vector<float> clusters;
+  std::vector<float> indices;
+};
+
+// Row y of `grid`'s tiles. Each tile's column leaves out its faintest lights with half the
+// bound; each of its clusters leaves out its own faintest of the others with what that half left.
+Row fillRow(const TileGrid& grid, const Culling& c, int y, std::atomic<size_t>& total)
+{
+  Row row;
+  row.clusters.assign(2 * size_t(grid.tilesX) * grid.slices, 0.0f);
+  const std::array<double, 2> column{ c.slicing.depths(0)[0], c.slicing.depths(grid.slices - 1)[1] };
+  std::vector<Candidate> reaching, candidates;
+  std::vector<int> list;
+  for (int x = 0; x < grid.tilesX; ++x)
+  {
+    const Cell whole = cellAt(c.projection, grid.tileSize, c.width, c.height, x, y, column);
+    reaching.clear();
+    for (int light : c.fading)
+    {
+      reaching.push_back({ most(c, light, whole.distance(c.points[light].position)), light });
+    }
+    const auto [firstReaching, leftOut] = leaveOutFaintest(reaching, c.threshold / 2);
+    for (int s = 0; s < grid.slices; ++s)
+    {
+      const Cell cluster = cellAt(c.projection, grid.tileSize, c.width, c.height, x, y, c.slicing.depths(s));
+      candidates.clear();
+      for (auto r = firstReaching; r != reaching.end(); ++r)
+      {
+        candidates.push_back({ most(c, r->light, cluster.distance(c.points[r->light].position)), r->light });
+      }
+      const auto kept = leaveOutFaintest(candidates, c.threshold - leftOut).first;
+      list = c.steady;
+      std::transform(kept, candidates.end(), std::back_inserter(list), [](const Candidate& k) { return k.light; });
+      std::sort(list.begin(), list.end()); // in the lights' order, as unculled
+      const size_t at = 2 * (size_t(s) * grid.tilesX + x);
+      row.clusters[at] = float(row.indices.size());
+      row.clusters[at + 1] = float(list.size());
+      row.indices.insert(row.indices.end(), list.begin(), list.end());
+      if ((total += list.size()) > size_t(maxIndices))
+      {
+        return row; // too many: the grid gets larger tiles
+      }
+    }
+  }
+  return row;
+}
+
+// The grid of `tile`-pixel tiles, its rows on vtkSMPTools' threads; false where its lists
+// would not fit maxIndices.
+bool fill(TileGrid& grid, const Culling& c, int tile)
+{
+  const auto tiles = [](int pixels, int tile) { return std::max(1, (pixels + tile - 1) / tile); };
+  grid.tileSize = tile;
+  grid.tilesX = tiles(c.width, tile);
+  grid.tilesY = tiles(c.height, tile);
+  grid.slices = c.slicing.slices;
+  const double clusters = double(grid.tilesX) * grid.tilesY * grid.slices;
+  if (grid.tilesY * grid.slices > 8192 || clusters * double(c.steady.size()) > maxIndices)
+  {
+    return false;
+  }
+  std::vector<Row> rows(grid.tilesY);
+  std::atomic<size_t> total{ 0 };
+  vtkSMPTools::For(0, grid.tilesY, 1,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType y = first; y < last && total <= size_t(maxIndices); ++y)
+      {
+        rows[y] = fillRow(grid, c, int(y), total);
+      }
+    });
+  if (total > size_t(maxIndices))
+  {
+    return false;
+  }
+  grid.tiles.assign(2 * size_t(grid.tilesX) * grid.tilesY * grid.slices, 0.0f);
+  grid.indices.clear();
+  grid.indices.reserve(total);
+  for (int y = 0; y < grid.tilesY; ++y)
+  {
+    for (int s = 0; s < grid.slices; ++s)
+    {
+      for (int x = 0; x < grid.tilesX; ++x)
+      {
+        const size_t from = 2 * (size_t(s) * grid.tilesX + x), to = 2 * ((size_t(s) * grid.tilesY + y) * grid.tilesX + x);
+        grid.tiles[to] = float(grid.indices.size()) + rows[y].clusters[from];
+        grid.tiles[to + 1] = rows[y].clusters[from + 1];
+      }
+    }
+    grid.indices.insert(grid.indices.end(), rows[y].indices.begin(), rows[y].indices.end());
+    rows[y] = {};
+  }
+  // Whole rows, and one texel where no cluster lists a light.
+  grid.indices.resize(std::max<size_t>(1, (grid.indices.size() + indexRow - 1) / indexRow) * indexRow);
+  return true;
+}
 }
 
 CullingMode cullingModeFromEnvironment()
@@ -240,118 +312,28 @@ std::vector<float> pointLightTexels(const std::vector<LightParameters>& points)
 TileGrid buildTileGrid(const std::vector<LightParameters>& points, const CullingBound& bound,
   const std::array<double, 16>& projection, int width, int height, CullingMode mode)
 {
+  Culling c{ points, bound, projection, width, height, {}, 0, {}, {}, {} };
   TileGrid grid;
   grid.lights = pointLightTexels(points);
-  const int count = int(points.size());
-  const Slicing slices = mode == CullingMode::Tiles ? slicing(projection) : Slicing{};
-  if (mode == CullingMode::Off)
+  for (int i = 0; i < int(points.size()); ++i)
   {
-    grid.tileSize = std::max(width, height); // one cluster listing every light
+    const Attenuation& k = points[i].attenuation;
+    (mode == CullingMode::Tiles && (k.linear > 0 || k.quadratic > 0) ? c.fading : c.steady).push_back(i);
+    c.peaks.push_back(peakContribution(points[i], bound));
   }
-  const auto tiles = [](int pixels, int tile) { return std::max(1, (pixels + tile - 1) / tile); };
-  while (double(tiles(width, grid.tileSize)) * tiles(height, grid.tileSize) * slices.slices * count > maxIndices ||
-    tiles(height, grid.tileSize) * slices.slices > 8192)
+  c.threshold = cullingThreshold(bound);
+  if (mode == CullingMode::Tiles)
   {
-    grid.tileSize *= 2; // huge images under many lights: larger tiles
+    c.slicing = slicing(projection);
+    grid.sliceScale = float(c.slicing.scale);
+    grid.sliceBias = float(c.slicing.bias);
   }
-  grid.tilesX = tiles(width, grid.tileSize);
-  grid.tilesY = tiles(height, grid.tileSize);
-  grid.slices = slices.slices;
-  grid.sliceScale = float(slices.scale);
-  grid.sliceBias = float(slices.bias);
-  const int tileCount = grid.tilesX * grid.tilesY;
-  const size_t clusterCount = size_t(tileCount) * grid.slices;
-
-  std::vector<Cluster> clusters(clusterCount);
-  for (int s = 0; s < grid.slices; ++s)
+  // Off: one cluster listing every light.
+  int tile = mode == CullingMode::Off ? std::max({ width, height, 1 }) : tileSize;
+  while (!fill(grid, c, tile))
   {
-    const std::array<double, 2> depth = slices.depths(s);
-    for (int ty = 0; ty < grid.tilesY; ++ty)
-    {
-      for (int tx = 0; tx < grid.tilesX; ++tx)
-      {
-        // The tile in NDC, a pixel wider each side as in coveredTiles.
-        const auto ndc = [](double pixel, int pixels) { return 2.0 * pixel / pixels - 1.0; };
-        const double x0 = ndc(tx * grid.tileSize - 1.0, width), x1 = ndc((tx + 1) * grid.tileSize + 1.0, width);
-        const double y0 = ndc(ty * grid.tileSize - 1.0, height), y1 = ndc((ty + 1) * grid.tileSize + 1.0, height);
-        Cluster& cluster = clusters[(size_t(s) * grid.tilesY + ty) * grid.tilesX + tx];
-        cluster.a = unproject(projection, (x0 + x1) / 2, (y0 + y1) / 2, depth[0]);
-        cluster.b = unproject(projection, (x0 + x1) / 2, (y0 + y1) / 2, depth[1]);
-        for (int corner = 0; corner < 8; ++corner)
-        {
-          const Point p =
-            unproject(projection, corner & 1 ? x1 : x0, corner & 2 ? y1 : y0, depth[corner & 4 ? 1 : 0]);
-          cluster.reach = std::max(cluster.reach, segmentDistance(p, cluster.a, cluster.b));
-        }
-      }
-    }
+    tile *= 2; // huge images under many lights: larger tiles
   }
-
-  // Half the bound for the lights whose radius misses a cluster, at most one share each;
-  // the other half, and what those leave, for the faintest of the lights that reach it.
-  const double threshold = cullingThreshold({ bound.materialMax, bound.space, 1 });
-  const int fading = int(std::count_if(points.begin(), points.end(),
-    [](const LightParameters& l) { return l.attenuation.linear > 0 || l.attenuation.quadratic > 0; }));
-  CullingBound shared = bound;
-  shared.culledLights = 2 * std::max(fading, 1);
-  const double share = cullingThreshold(shared);
-  std::vector<std::vector<Candidate>> candidates(clusterCount);
-  std::vector<int> steady; // lights that do not fade: listed everywhere
-  for (int i = 0; i < count; ++i)
-  {
-    const LightParameters& light = points[i];
-    const double r = mode == CullingMode::Off ? HUGE_VAL : cullingRadius(light, shared);
-    if (!std::isfinite(r))
-    {
-      steady.push_back(i);
-      continue;
-    }
-    const double c[3] = { light.position[0], light.position[1], light.position[2] };
-    const TileRect rect = coveredTiles(c, r, projection, width, height, grid.tileSize, grid.tilesX, grid.tilesY);
-    const int s0 = slices.of(-c[2] - r, -1), s1 = slices.of(-c[2] + r, 1);
-    for (int s = s0; r > 0 && s <= s1; ++s)
-    {
-      for (int y = rect.y0; y <= rect.y1; ++y)
-      {
-        for (int x = rect.x0; x <= rect.x1; ++x)
-        {
-          const size_t at = (size_t(s) * grid.tilesY + y) * grid.tilesX + x;
-          const Cluster& cluster = clusters[at];
-          const double d = std::max(0.0, segmentDistance({ c[0], c[1], c[2] }, cluster.a, cluster.b) - cluster.reach);
-          if (d < r)
-          {
-            candidates[at].push_back({ maxContribution(light, d, bound), i });
-          }
-        }
-      }
-    }
-  }
-
-  std::vector<int> list;
-  for (std::vector<Candidate>& reaching : candidates)
-  {
-    const int missing = fading - int(reaching.size());
-    double budget = threshold - missing * share;
-    std::sort(reaching.begin(), reaching.end(), [](const Candidate& a, const Candidate& b) { return a.most < b.most; });
-    list = steady;
-    for (const Candidate& candidate : reaching)
-    {
-      if (candidate.most < budget)
-      {
-        budget -= candidate.most; // left out; once one is listed, all the brighter ones are
-      }
-      else
-      {
-        list.push_back(candidate.light);
-      }
-    }
-    std::sort(list.begin(), list.end()); // in the lights' order, as unculled
-    grid.tiles.push_back(float(grid.indices.size()));
-    grid.tiles.push_back(float(list.size()));
-    grid.indices.insert(grid.indices.end(), list.begin(), list.end());
-  }
-  // Whole rows, and one texel where no cluster lists a light.
-  grid.indices.resize(std::max<size_t>(1, (grid.indices.size() + indexRow - 1) / indexRow) * indexRow);
   return grid;
 }
 }

@@ -47,8 +47,8 @@ std::vector<float> pointLightTexels(const std::vector<LightParameters>& points);
 
 /// The eye-space `points` for `projection` (eye to clip, row-major) and the image size. Each
 /// cluster lists every light except the faintest ones there: those whose most (maxContribution
-/// at the light's least distance to the cluster) adds up, over all the lights it leaves out, to
-/// under cullingThreshold of one light, 0.5/255 (bound.culledLights is not used).
+/// at the light's least distance to the cluster) adds up, over all it leaves out, to under
+/// cullingThreshold.
 TileGrid buildTileGrid(const std::vector<LightParameters>& points, const CullingBound& bound,
   const std::array<double, 16>& projection, int width, int height, CullingMode mode);
 }

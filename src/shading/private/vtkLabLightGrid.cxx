@@ -78,7 +78,7 @@ lablight::GridUniforms vtkLabLightGrid::Prepare(
     renderer->GetActiveCamera()->GetProjectionTransformMatrix(double(width) / std::max(height, 1), -1, 1);
   std::array<double, 16> projection;
   std::copy(&m->Element[0][0], &m->Element[0][0] + 16, projection.begin());
-  const lablight::CullingBound bound{ materialMax(renderer), space, 1 };
+  const lablight::CullingBound bound{ materialMax(renderer), space };
   std::vector<double> lights{ bound.materialMax, double(space) };
   for (const lablight::LightParameters& l : rig.point)
   {
