@@ -1,12 +1,16 @@
 #include "vtkLabInstancedMapper.h"
 
 #include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkInformation.h>
 #include <vtkMath.h>
 #include <vtkMatrix3x3.h>
 #include <vtkMatrix4x4.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLCellToVTKCellMap.h>
 #include <vtkOpenGLIndexBufferObject.h>
+#include <vtkOpenGLRenderPass.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLState.h>
 #include <vtkOpenGLVertexArrayObject.h>
@@ -14,6 +18,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
+#include <vtkShadowMapBakerPass.h>
 #include <vtk_glew.h>
 
 #include <algorithm>
@@ -51,6 +56,22 @@ void placeEachCopy(std::string& vs)
     }
   }
   vs = head + declarations + vs.substr(main, open + 1 - main) + placed + body;
+}
+
+// Whether a shadow map is being drawn (vtkShadowMapBakerPass, from each light's camera): the
+// copies keep the order of the scene's camera, rather than being sorted again twice a frame.
+bool bakingShadowMap(vtkActor* actor)
+{
+  vtkInformation* info = actor->GetPropertyKeys();
+  const int passes = info ? info->Length(vtkOpenGLRenderPass::RenderPasses()) : 0;
+  for (int i = 0; i < passes; ++i)
+  {
+    if (vtkShadowMapBakerPass::SafeDownCast(info->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 }
 
@@ -133,13 +154,29 @@ void vtkLabInstancedMapper::ReplaceShaderValues(
   shaders[vtkShader::Vertex]->SetSource(vs);
 }
 
-void vtkLabInstancedMapper::UploadInstances()
+void vtkLabInstancedMapper::UploadInstances(const std::array<double, 4>& depth)
 {
+  // Nearest first, so that llvmpipe's early depth test skips the shading of hidden copies.
+  const double* b = this->InputBounds.data();
+  const double centre[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
+  std::vector<std::pair<double, size_t>> order(this->Instances.size());
+  for (size_t i = 0; i < this->Instances.size(); ++i)
+  {
+    const std::array<double, 16>& m = this->Instances[i];
+    double key = depth[3];
+    for (int row = 0; row < 3; ++row)
+    {
+      key += depth[row] *
+        (m[4 * row] * centre[0] + m[4 * row + 1] * centre[1] + m[4 * row + 2] * centre[2] + m[4 * row + 3]);
+    }
+    order[i] = { -key, i };
+  }
+  std::sort(order.begin(), order.end());
   std::vector<float> matrices(this->Instances.size() * 16);
   std::vector<float> normals(this->Instances.size() * 9);
   for (size_t i = 0; i < this->Instances.size(); ++i)
   {
-    const std::array<double, 16>& m = this->Instances[i];
+    const std::array<double, 16>& m = this->Instances[order[i].second];
     for (int row = 0; row < 4; ++row)
     {
       for (int column = 0; column < 4; ++column)
@@ -186,9 +223,15 @@ void vtkLabInstancedMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
   {
     return;
   }
-  if (this->UploadTime < this->InstancesTime)
+  // The eye's z of a point in the placements' space: the view's third row after the actor's matrix.
+  vtkNew<vtkMatrix4x4> toEye;
+  vtkMatrix4x4::Multiply4x4(ren->GetActiveCamera()->GetViewTransformMatrix(), actor->GetMatrix(), toEye);
+  const std::array<double, 4> depth{ toEye->GetElement(2, 0), toEye->GetElement(2, 1), toEye->GetElement(2, 2),
+    toEye->GetElement(2, 3) };
+  if (this->UploadTime < this->InstancesTime || (depth != this->SortedFor && !bakingShadowMap(actor)))
   {
-    this->UploadInstances();
+    this->UploadInstances(depth);
+    this->SortedFor = depth;
   }
   const int representation = actor->GetProperty()->GetRepresentation();
   const bool edges = actor->GetProperty()->GetEdgeVisibility() && representation == VTK_SURFACE && !ren->GetSelector();

@@ -1,7 +1,9 @@
 // vtkLabInstancedMapper: the lab's mapper drawing many placed copies of one geometry in one
 // instanced draw call per primitive type, as VTK's glyph helper does: each copy's placement
 // (model to world) and its normals' matrix (inverse transpose) are per-instance attributes,
-// uploaded once when the copies change, so a frame's CPU cost does not grow with the count.
+// uploaded when the copies change, so a frame's CPU cost does not grow with the count, and
+// when the camera moves: nearest first, for the early depth test (a shadow map's camera keeps
+// the scene camera's order).
 // The actor's own matrix applies after each placement; its bounds cover every copy. Lab
 // shading, maps, shadow maps and picking of the whole actor are vtkLabPolyDataMapper's;
 // selections of cells or points, and point picking, are not drawn per copy.
@@ -47,13 +49,14 @@ private:
   vtkLabInstancedMapper(const vtkLabInstancedMapper&) = delete;
   void operator=(const vtkLabInstancedMapper&) = delete;
 
-  void UploadInstances();
+  void UploadInstances(const std::array<double, 4>& depth);
 
   std::vector<std::array<double, 16>> Instances;            // row-major, as vtkMatrix4x4
   vtkTimeStamp InstancesTime;                               // the last change of the copies
   vtkNew<vtkOpenGLBufferObject> MatrixBuffer;               // 16 floats a copy, column-major
   vtkNew<vtkOpenGLBufferObject> NormalBuffer;               // 9 floats a copy, column-major
   vtkTimeStamp UploadTime;                                  // when the buffers were last filled
+  std::array<double, 4> SortedFor{};                        // the eye's z row they were sorted by
   std::map<const vtkOpenGLHelper*, vtkTimeStamp> BoundTime; // when each VAO last got them
   std::array<double, 6> InputBounds{};                      // the geometry's bounds that CopiesBounds was made from
   std::array<double, 6> CopiesBounds{};                     // the bounds of every copy

@@ -88,7 +88,8 @@ std::array<double, 16> projectionOf(vtkCamera* camera, int width, int height)
 }
 
 // The clusters the shader finds a fragment at eye position p in, as LabLightingImpl.glsl does.
-int clusterOf(const lablight::TileGrid& grid, const std::array<double, 16>& m, const glm::dvec3& p, int width, int height)
+int clusterOf(
+  const lablight::TileGrid& grid, const std::array<double, 16>& m, const glm::dvec3& p, int width, int height)
 {
   double clip[4];
   for (int r = 0; r < 4; ++r)
@@ -137,13 +138,13 @@ TEST(TileGrid, WhatAClusterLeavesOutAddsUpToUnderTheBound)
       for (int i = 0; i < 60; ++i)
       {
         const glm::dvec3 p(12 * u(random), 7 * u(random), -16 + 14 * u(random));
-        lights.push_back(lablight::pointLight({ p.x, p.y, p.z }, i % 10 == 9 ? ogre7 : lamp,
-          { 0.6 + 0.4 * u(random), 0.5, 0.2 }, 0.05, 0.5));
+        lights.push_back(lablight::pointLight(
+          { p.x, p.y, p.z }, i % 10 == 9 ? ogre7 : lamp, { 0.6 + 0.4 * u(random), 0.5, 0.2 }, 0.05, 0.5));
       }
       lights.push_back(lablight::pointLight({ 0, 0, -0.3 }, ogre100, { 1, 1, 1 })); // at the eye
       lights.push_back(lablight::pointLight({ 0, 0, 30 }, lamp, { 1, 1, 1 }));      // behind it
-      const lablight::TileGrid grid = lablight::buildTileGrid(lights, bound, projection, width, height,
-        lablight::CullingMode::Tiles);
+      const lablight::TileGrid grid =
+        lablight::buildTileGrid(lights, bound, projection, width, height, lablight::CullingMode::Tiles);
       EXPECT_EQ(grid.slices, lablight::depthSlices);
       const glm::dmat4 toEye = glm::inverse(glm::transpose(glm::make_mat4(projection.data())));
       const double threshold = lablight::cullingThreshold(bound);
@@ -162,8 +163,8 @@ TEST(TileGrid, WhatAClusterLeavesOutAddsUpToUnderTheBound)
             : lablight::maxContribution(lights[i], glm::distance(p, glm::dvec3(c[0], c[1], c[2])), bound);
         }
         most = std::max(most, left);
-        ASSERT_LT(left, threshold) << "camera " << kind << ", cluster " << cluster << " at " << p.x << " " << p.y
-                                   << " " << p.z;
+        ASSERT_LT(left, threshold) << "camera " << kind << ", cluster " << cluster << " at " << p.x << " " << p.y << " "
+                                   << p.z;
       }
       int listed = 0;
       for (size_t t = 0; t < grid.tiles.size(); t += 2)
@@ -187,8 +188,8 @@ TEST(TileGrid, HugeImagesUnderManyLightsGetLargerTiles)
   vtkNew<vtkCamera> camera;
   const std::vector<LightParameters> lights(
     lablight::maxPointLights, lablight::pointLight({ 0, 0, -5 }, { 1, 0, 0 }, { 1, 1, 1 })); // never fade
-  const lablight::TileGrid grid = lablight::buildTileGrid(
-    lights, {}, projectionOf(camera, 8192, 8192), 8192, 8192, lablight::CullingMode::Tiles);
+  const lablight::TileGrid grid =
+    lablight::buildTileGrid(lights, {}, projectionOf(camera, 8192, 8192), 8192, 8192, lablight::CullingMode::Tiles);
   EXPECT_GT(grid.tileSize, lablight::tileSize);
   EXPECT_LE(grid.indices.size(), size_t(lablight::maxIndices));
   EXPECT_EQ(grid.tiles.back(), float(lablight::maxPointLights)) << "the last cluster lists every light";

@@ -113,8 +113,8 @@ struct Cell
 };
 
 // Tile (x, y) of `tile` pixels between the eye depths `depth`.
-Cell cellAt(const std::array<double, 16>& m, int tile, int width, int height, int x, int y,
-  const std::array<double, 2>& depth)
+Cell cellAt(
+  const std::array<double, 16>& m, int tile, int width, int height, int x, int y, const std::array<double, 2>& depth)
 {
   // The tile in NDC, a pixel wider each side for the shader's float arithmetic.
   const auto ndc = [](double pixel, int pixels) { return 2.0 * pixel / pixels - 1.0; };
@@ -274,7 +274,8 @@ bool fill(TileGrid& grid, const Culling& c, int tile)
     {
       for (int x = 0; x < grid.tilesX; ++x)
       {
-        const size_t from = 2 * (size_t(s) * grid.tilesX + x), to = 2 * ((size_t(s) * grid.tilesY + y) * grid.tilesX + x);
+        const size_t from = 2 * (size_t(s) * grid.tilesX + x),
+                     to = 2 * ((size_t(s) * grid.tilesY + y) * grid.tilesX + x);
         grid.tiles[to] = float(grid.indices.size()) + rows[y].clusters[from];
         grid.tiles[to + 1] = rows[y].clusters[from + 1];
       }

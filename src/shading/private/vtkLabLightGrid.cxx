@@ -82,9 +82,9 @@ lablight::GridUniforms vtkLabLightGrid::Prepare(
   std::vector<double> lights{ bound.materialMax, double(space) };
   for (const lablight::LightParameters& l : rig.point)
   {
-    lights.insert(lights.end(), { l.position[0], l.position[1], l.position[2], l.colour[0], l.colour[1], l.colour[2],
-                                  l.ambient, l.specular, l.attenuation.constant, l.attenuation.linear,
-                                  l.attenuation.quadratic });
+    lights.insert(lights.end(),
+      { l.position[0], l.position[1], l.position[2], l.colour[0], l.colour[1], l.colour[2], l.ambient, l.specular,
+        l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic });
   }
   const lablight::CullingMode mode = lablight::cullingModeFromEnvironment();
   if (lights != this->Lights || projection != this->Projection || width != this->Width || height != this->Height ||
