@@ -323,14 +323,14 @@ TileGrid buildTileGrid(const std::vector<LightParameters>& points, const Culling
     c.peaks.push_back(peakContribution(points[i], bound));
   }
   c.threshold = cullingThreshold(bound);
-  if (mode == CullingMode::Tiles)
+  if (!c.fading.empty())
   {
     c.slicing = slicing(projection);
     grid.sliceScale = float(c.slicing.scale);
     grid.sliceBias = float(c.slicing.bias);
   }
-  // Off: one cluster listing every light.
-  int tile = mode == CullingMode::Off ? std::max({ width, height, 1 }) : tileSize;
+  // Off, or nothing that fades: one cluster listing every light.
+  int tile = c.fading.empty() ? std::max({ width, height, 1 }) : tileSize;
   while (!fill(grid, c, tile))
   {
     tile *= 2; // huge images under many lights: larger tiles

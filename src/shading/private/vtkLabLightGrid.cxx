@@ -79,8 +79,11 @@ lablight::GridUniforms vtkLabLightGrid::Prepare(
   std::array<double, 16> projection;
   std::copy(&m->Element[0][0], &m->Element[0][0] + 16, projection.begin());
   const lablight::CullingBound bound{ materialMax(renderer), space };
+  // A few point lights are the shader's uniforms: the grid stays empty.
+  const std::vector<lablight::LightParameters> gridded =
+    rig.unrolledPointLights() < 0 ? rig.point : std::vector<lablight::LightParameters>{};
   std::vector<double> lights{ bound.materialMax, double(space) };
-  for (const lablight::LightParameters& l : rig.point)
+  for (const lablight::LightParameters& l : gridded)
   {
     lights.insert(lights.end(),
       { l.position[0], l.position[1], l.position[2], l.colour[0], l.colour[1], l.colour[2], l.ambient, l.specular,
@@ -95,7 +98,7 @@ lablight::GridUniforms vtkLabLightGrid::Prepare(
     this->Width = width;
     this->Height = height;
     this->Mode = mode;
-    this->Upload(renderer, lablight::buildTileGrid(rig.point, bound, projection, width, height, mode));
+    this->Upload(renderer, lablight::buildTileGrid(gridded, bound, projection, width, height, mode));
   }
   for (vtkTextureObject* texture : { this->PointLights.Get(), this->TileLists.Get(), this->TileIndices.Get() })
   {
