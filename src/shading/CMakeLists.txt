@@ -21,6 +21,7 @@ vtk_module_add_module(LabLight::Shading
     vtkLabShading.cxx
     private/LabLightRig.cxx
     private/LabShaderCode.cxx
+    private/LabShadowBaking.cxx
     private/LabTileGrid.cxx
     private/vtkLabLightGrid.cxx
     ${lablight_shader_sources}

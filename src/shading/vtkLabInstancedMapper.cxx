@@ -1,8 +1,9 @@
 #include "vtkLabInstancedMapper.h"
 
+#include "LabShadowBaking.h"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
-#include <vtkInformation.h>
 #include <vtkMath.h>
 #include <vtkMatrix3x3.h>
 #include <vtkMatrix4x4.h>
@@ -10,7 +11,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLCellToVTKCellMap.h>
 #include <vtkOpenGLIndexBufferObject.h>
-#include <vtkOpenGLRenderPass.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLState.h>
 #include <vtkOpenGLVertexArrayObject.h>
@@ -18,7 +18,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
-#include <vtkShadowMapBakerPass.h>
 #include <vtk_glew.h>
 
 #include <algorithm>
@@ -56,22 +55,6 @@ void placeEachCopy(std::string& vs)
     }
   }
   vs = head + declarations + vs.substr(main, open + 1 - main) + placed + body;
-}
-
-// Whether a shadow map is being drawn (vtkShadowMapBakerPass, from each light's camera): the
-// copies keep the order of the scene's camera, rather than being sorted again twice a frame.
-bool bakingShadowMap(vtkActor* actor)
-{
-  vtkInformation* info = actor->GetPropertyKeys();
-  const int passes = info ? info->Length(vtkOpenGLRenderPass::RenderPasses()) : 0;
-  for (int i = 0; i < passes; ++i)
-  {
-    if (vtkShadowMapBakerPass::SafeDownCast(info->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
-    {
-      return true;
-    }
-  }
-  return false;
 }
 }
 
@@ -228,7 +211,7 @@ void vtkLabInstancedMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
   vtkMatrix4x4::Multiply4x4(ren->GetActiveCamera()->GetViewTransformMatrix(), actor->GetMatrix(), toEye);
   const std::array<double, 4> depth{ toEye->GetElement(2, 0), toEye->GetElement(2, 1), toEye->GetElement(2, 2),
     toEye->GetElement(2, 3) };
-  if (this->UploadTime < this->InstancesTime || (depth != this->SortedFor && !bakingShadowMap(actor)))
+  if (this->UploadTime < this->InstancesTime || (depth != this->SortedFor && !lablight::bakingShadowMap(actor)))
   {
     this->UploadInstances(depth);
     this->SortedFor = depth;

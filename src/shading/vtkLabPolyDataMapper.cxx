@@ -2,6 +2,7 @@
 
 #include "LabLightRig.h"
 #include "LabShaderCode.h"
+#include "LabShadowBaking.h"
 #include "vtkLabLightGrid.h"
 
 #include <vtkActor.h>
@@ -129,6 +130,8 @@ void vtkLabPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, 
     return;
   }
   const lablight::LightRig& rig = this->Internals->Rig;
-  const lablight::GridUniforms grid = vtkLabLightGrid::Of(ren)->Prepare(ren, rig, this->ColorSpace);
+  // A shadow map needs no lighting: the grid stays the scene camera's, not rebuilt twice a frame.
+  const lablight::GridUniforms grid =
+    vtkLabLightGrid::Of(ren)->Prepare(ren, rig, this->ColorSpace, lablight::bakingShadowMap(actor));
   lablight::setLabUniforms(cellBO.Program, lablight::labUniformValues(actor, rig, grid));
 }

@@ -2,6 +2,7 @@
 // reference, what the clusters leave out against the bound, and lab8 under 64 lights drawn
 // with the clusters against every light everywhere.
 #include "LabLightCulling.h"
+#include "LabLightRig.h"
 #include "LabLightingReference.h"
 #include "LabLights.h"
 #include "LabScene.h"
@@ -9,6 +10,7 @@
 #include "LabShading.h"
 #include "LabTestSupport.h"
 #include "LabTileGrid.h"
+#include "vtkLabLightGrid.h"
 
 #include <vtkCamera.h>
 #include <vtkMatrix4x4.h>
@@ -202,7 +204,7 @@ struct Lab8
   vtkSmartPointer<vtkRenderWindow> window = labtest::startWindow(400, 225);
   vtkNew<vtkRenderer> renderer;
 
-  explicit Lab8(lablight::ColorSpace space)
+  explicit Lab8(lablight::ColorSpace space, bool shadows = false)
   {
     if (!window)
     {
@@ -220,6 +222,7 @@ struct Lab8
     }
     scene.lights = lights;
     scene.colorSpace = space;
+    scene.shadowsForAll = shadows;
     lablight::buildScene(scene, renderer, lablight::quietImport());
     lablight::placeCamera(scene.camera, renderer);
   }
@@ -257,5 +260,21 @@ TEST(ManyLights, Lab8Under64LightsIsTheSameCulledWithinAStep)
 TEST(ManyLights, Lab8InSrgbUnder64LightsIsTheSameCulledWithinAStep)
 {
   expectCulledAsUnculled(lablight::ColorSpace::SRGB);
+}
+
+// The grid is built for the scene's camera once, not again for each shadow map's camera nor
+// each frame; a camera move builds it again.
+TEST(ManyLights, TheGridIsBuiltOnlyWhenTheViewChanges)
+{
+  Lab8 lab8(lablight::ColorSpace::Linear, true);
+  ASSERT_TRUE(lab8.window);
+  vtkLabLightGrid* grid = vtkLabLightGrid::Of(lab8.renderer);
+  labtest::grab(lab8.window);
+  EXPECT_EQ(grid->GetBuilds(), 1);
+  EXPECT_GT(labtest::luminanceDeviation(labtest::grab(lab8.window)), 5.0) << "blank";
+  EXPECT_EQ(grid->GetBuilds(), 1);
+  lab8.renderer->GetActiveCamera()->Azimuth(10);
+  labtest::grab(lab8.window);
+  EXPECT_EQ(grid->GetBuilds(), 2);
 }
 }

@@ -70,7 +70,7 @@ vtkLabLightGrid* vtkLabLightGrid::Of(vtkRenderer* renderer)
 }
 
 lablight::GridUniforms vtkLabLightGrid::Prepare(
-  vtkRenderer* renderer, const lablight::LightRig& rig, lablight::ColorSpace space)
+  vtkRenderer* renderer, const lablight::LightRig& rig, lablight::ColorSpace space, bool keep)
 {
   int width = 0, height = 0, x = 0, y = 0;
   renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
@@ -90,8 +90,14 @@ lablight::GridUniforms vtkLabLightGrid::Prepare(
         l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic });
   }
   const lablight::CullingMode mode = lablight::cullingModeFromEnvironment();
-  if (lights != this->Lights || projection != this->Projection || width != this->Width || height != this->Height ||
-    mode != this->Mode || !this->PointLights->GetHandle())
+  const bool changed = lights != this->Lights || projection != this->Projection || width != this->Width ||
+    height != this->Height || mode != this->Mode;
+  if (keep && !this->PointLights->GetHandle())
+  {
+    this->Lights.clear(); // textures to bind, no lights: the next Prepare builds them
+    this->Upload(renderer, lablight::buildTileGrid({}, bound, projection, width, height, mode));
+  }
+  else if (!keep && (changed || !this->PointLights->GetHandle()))
   {
     this->Lights = lights;
     this->Projection = projection;
@@ -99,6 +105,7 @@ lablight::GridUniforms vtkLabLightGrid::Prepare(
     this->Height = height;
     this->Mode = mode;
     this->Upload(renderer, lablight::buildTileGrid(gridded, bound, projection, width, height, mode));
+    ++this->Builds;
   }
   for (vtkTextureObject* texture : { this->PointLights.Get(), this->TileLists.Get(), this->TileIndices.Get() })
   {

@@ -41,8 +41,13 @@ public:
   static vtkLabLightGrid* Of(vtkRenderer* renderer);
 
   /// The grid of the rig's point lights for the renderer's active camera and size, rebuilt
-  /// only where those changed, its textures bound until the renderer's render ends.
-  lablight::GridUniforms Prepare(vtkRenderer* renderer, const lablight::LightRig& rig, lablight::ColorSpace space);
+  /// only where those changed (or, with `keep`, only if there is none yet), its textures
+  /// bound until the renderer's render ends.
+  lablight::GridUniforms Prepare(
+    vtkRenderer* renderer, const lablight::LightRig& rig, lablight::ColorSpace space, bool keep = false);
+
+  /// How many times the grid of lights was built: a frame that changes nothing builds none.
+  vtkGetMacro(Builds, int);
 
 protected:
   vtkLabLightGrid();
@@ -64,6 +69,7 @@ private:
   int Width = 0;
   int Height = 0;
   lablight::CullingMode Mode = lablight::CullingMode::Tiles;
+  int Builds = 0;
   lablight::GridUniforms Uniforms;
 };
 
