@@ -67,16 +67,23 @@ void check(const ObjData& obj)
   require(obj.materialLines.size() == obj.materialNames.size(), "one line per material name");
 }
 
+// A reader as of a mapped file, and its window by the input's size.
+std::size_t copyText(const char* at, std::size_t bytes, char* into)
+{
+  std::memcpy(into, at, bytes);
+  return bytes;
+}
+
+std::size_t windowFor(std::string_view text)
+{
+  return 1 + text.size() % 61;
+}
+
 // The count through copies a window at a time (as of a mapped file) counts what the text does.
 void checkWindowedCount(std::string_view text)
 {
-  const lablight::obj::TextReader read = [](const char* at, std::size_t bytes, char* into)
-  {
-    std::memcpy(into, at, bytes);
-    return bytes;
-  };
   const auto direct = lablight::obj::count(text, nullptr);
-  const auto windowed = lablight::obj::count(text, nullptr, read, 1 + text.size() % 61);
+  const auto windowed = lablight::obj::count(text, nullptr, copyText, windowFor(text));
   const auto& a = direct.counts;
   const auto& b = windowed.counts;
   require(a.positions == b.positions && a.texcoords == b.texcoords && a.normals == b.normals &&
@@ -86,14 +93,45 @@ void checkWindowedCount(std::string_view text)
       direct.state.group == windowed.state.group && direct.state.smoothing == windowed.state.smoothing,
     "the windowed count's state is the text's");
 }
+
+template <typename Array>
+bool sameBytes(const Array& a, const Array& b)
+{
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof a[0]) == 0);
+}
+
+// The parse through copies a window at a time parses what the text does.
+void checkWindowedParse(std::string_view text, const ObjData& direct, const Diagnostics& directReport)
+{
+  Diagnostics report;
+  report.setFile("fuzz.obj");
+  lablight::obj::ParseOptions options;
+  options.pieces = 1 + text.size() % 4;
+  options.read = copyText;
+  options.window = windowFor(text);
+  const ObjData windowed = lablight::obj::parseObj(text, report, options);
+  require(report.errorLine() == directReport.errorLine() && report.warnings() == directReport.warnings() &&
+      report.details() == directReport.details(),
+    "the windowed parse reports what the text's does");
+  require(sameBytes(windowed.positions, direct.positions) && sameBytes(windowed.colours, direct.colours) &&
+      sameBytes(windowed.texcoords, direct.texcoords) && sameBytes(windowed.normals, direct.normals) &&
+      sameBytes(windowed.badPositions, direct.badPositions) && sameBytes(windowed.corners, direct.corners) &&
+      sameBytes(windowed.elementEnd, direct.elementEnd) && sameBytes(windowed.elementKind, direct.elementKind) &&
+      sameBytes(windowed.runs, direct.runs) && windowed.materialNames == direct.materialNames &&
+      windowed.materialLines == direct.materialLines && windowed.parts.size() == direct.parts.size() &&
+      windowed.mtllibs.size() == direct.mtllibs.size() && windowed.skippedElements == direct.skippedElements,
+    "the windowed parse's data is the text's");
+}
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   Diagnostics diagnostics;
   diagnostics.setFile("fuzz.obj");
-  checkWindowedCount(std::string_view(reinterpret_cast<const char*>(data), size));
-  const ObjData obj = parse(std::string_view(reinterpret_cast<const char*>(data), size), diagnostics);
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  checkWindowedCount(text);
+  const ObjData obj = parse(text, diagnostics);
+  checkWindowedParse(text, obj, diagnostics);
   if (!diagnostics.failed())
   {
     check(obj);

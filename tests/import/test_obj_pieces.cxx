@@ -44,14 +44,29 @@ struct Parsed
   Diagnostics report;
 };
 
-Parsed parse(const std::string& text, size_t pieces)
+/// With `read`, through copies `window` bytes at a time, as of a mapped file.
+Parsed parse(const std::string& text, size_t pieces, const TextReader& read = {}, size_t window = copyWindow)
 {
   Parsed parsed;
   parsed.report.setFile("cut.obj");
   ParseOptions options;
   options.pieces = pieces;
+  options.read = read;
+  options.window = window;
   parsed.data = parseObj(text, parsed.report, options);
   return parsed;
+}
+
+/// A reader of `text` whose reads copy nothing from byte `failAt` on.
+TextReader readFailingAt(const std::string& text, size_t failAt)
+{
+  return [&text, failAt](const char* at, size_t bytes, char* into)
+  {
+    const size_t offset = static_cast<size_t>(at - text.data());
+    const size_t copied = offset >= failAt ? 0 : std::min(bytes, failAt - offset);
+    std::memcpy(into, at, copied);
+    return copied;
+  };
 }
 
 /// `text` padded with a comment so that a cut into 2 pieces starts looking for a line end
@@ -224,7 +239,11 @@ TEST(ObjPieces, BackslashAtALineEndIsNotAContinuation)
   EXPECT_NE(got.report.warnings()[0].find("got '\\'; element skipped"), std::string::npos);
 }
 
-TEST(ObjPieces, OneTwoAndSevenPiecesGiveTheSameData)
+namespace
+{
+/// A file with a bit of everything: colours, an unusable vertex, materials, parts,
+/// smoothing groups, faces, lines and points, negative and out-of-range indices.
+std::string everything()
 {
   std::string text = "# a file with a bit of everything\nmtllib m.mtl\n";
   for (int i = 0; i < 40; ++i)
@@ -242,6 +261,13 @@ TEST(ObjPieces, OneTwoAndSevenPiecesGiveTheSameData)
     text += "f -1//-1 -2//-1 -3//-1\nl " + std::to_string(k) + " " + std::to_string(k + 2) + "\np -4\n";
     text += i % 11 == 0 ? "f 1 2 999\nunknown key\n" : "";
   }
+  return text;
+}
+}
+
+TEST(ObjPieces, OneTwoAndSevenPiecesGiveTheSameData)
+{
+  const std::string text = everything();
   const Parsed one = parse(text, 1);
   EXPECT_EQ(one.data.numberOfPositions(), 160u);
   EXPECT_EQ(one.data.skippedElements, 4u + 2u); // 999 four times; vertex 70 (bad) in two faces
@@ -318,6 +344,25 @@ TEST(ObjPieces, ANulByteIsNamedByItsLineWhereverItLies)
   EXPECT_EQ(parse(clean, 2).report.errorLine(), "");
 }
 
+// The parse reads a mapped file's text through copies as the count does: windows of any
+// size, lines longer than a window and reads that fail part way parse what the text parses.
+TEST(ObjPieces, ParsingCopiesInWindowsParsesWhatTheTextParses)
+{
+  const std::string text = everything() + "f 1 2 3 " + std::string(300, '4') + "\n# the end, no line end";
+  const Parsed one = parse(text, 1);
+  for (const size_t window : { size_t(1), size_t(7), size_t(64), size_t(1000), text.size() + 1 })
+  {
+    for (const size_t failAt : { size_t(0), size_t(7), text.size() / 2, text.size() })
+    {
+      SCOPED_TRACE("window " + std::to_string(window) + ", reads fail from byte " + std::to_string(failAt));
+      for (const size_t pieces : { 1u, 2u })
+      {
+        expectSame(one, parse(text, pieces, readFailingAt(text, failAt), window), pieces);
+      }
+    }
+  }
+}
+
 // The count reads a mapped file's text through copies, a window at a time: windows of any
 // size, lines longer than a window, a NUL byte and names on a window's edge, and reads
 // that fail part way, count what the text itself counts.
@@ -330,9 +375,9 @@ TEST(ObjPieces, CountingCopiesInWindowsCountsWhatTheTextCounts)
   {
     const auto name = [](const std::optional<std::string_view>& v) { return v ? "'" + std::string(*v) + "'" : "none"; };
     return std::tie(got.counts.positions, got.counts.texcoords, got.counts.normals, got.counts.elements,
-             got.counts.corners, got.counts.lines, got.nulLine) == std::tie(want.counts.positions,
-             want.counts.texcoords, want.counts.normals, want.counts.elements, want.counts.corners,
-             want.counts.lines, want.nulLine) &&
+             got.counts.corners, got.counts.lines, got.nulLine) ==
+      std::tie(want.counts.positions, want.counts.texcoords, want.counts.normals, want.counts.elements,
+        want.counts.corners, want.counts.lines, want.nulLine) &&
       name(got.state.material) == name(want.state.material) && name(got.state.object) == name(want.state.object) &&
       name(got.state.group) == name(want.state.group) && name(got.state.smoothing) == name(want.state.smoothing);
   };
@@ -350,14 +395,7 @@ TEST(ObjPieces, CountingCopiesInWindowsCountsWhatTheTextCounts)
       for (const size_t failAt : { size_t(0), size_t(7), piece.size() })
       {
         SCOPED_TRACE("window " + std::to_string(window) + ", reads fail from byte " + std::to_string(failAt));
-        const TextReader read = [&](const char* at, size_t bytes, char* into)
-        {
-          const size_t offset = static_cast<size_t>(at - piece.data());
-          const size_t copied = offset >= failAt ? 0 : std::min(bytes, failAt - offset);
-          std::memcpy(into, at, copied);
-          return copied;
-        };
-        const PieceCount got = count(piece, nullptr, read, window);
+        const PieceCount got = count(piece, nullptr, readFailingAt(piece, failAt), window);
         ASSERT_TRUE(sameCount(got, want));
         if (got.state.material)
         {

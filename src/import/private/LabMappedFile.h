@@ -1,6 +1,6 @@
-// A file mapped into memory read-only: parsed in place, with no copy (counted through
-// copies read with pread), and the pages already parsed handed back so that they do not
-// add to the process's peak memory.
+// A file mapped into memory read-only: counted and parsed through copies read with pread,
+// in place only where a copy fails or a line is longer than a copy, and the pages parsed
+// in place handed back so that they do not add to the process's peak memory.
 #ifndef LabMappedFile_h
 #define LabMappedFile_h
 

@@ -1,13 +1,11 @@
 #include "LabObjCount.h"
 
-#include "LabHugePages.h"
 #include "LabObjLineReader.h"
 #include "LabObjLines.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <string.h> // memrchr
 #include <limits>
 #include <utility>
 
@@ -78,14 +76,15 @@ namespace
 /// Counts the lines of `text` (numbered from `firstNumber`) into `result`, up to a NUL
 /// byte; the state's names point `toPiece` bytes further (into the piece, when `text` is
 /// a copy of it).
-void countLines(std::string_view text, std::ptrdiff_t toPiece, long firstNumber, const TextDone& done,
-  PieceCount& result)
+void countLines(
+  std::string_view text, std::ptrdiff_t toPiece, long firstNumber, const TextDone& done, PieceCount& result)
 {
   Counts& counts = result.counts;
   const char* textEnd = text.data() + text.size();
   const char* clean = text.data(); // no NUL before it, unless at `nul`
   const char* nul = nullptr;
-  const auto inPiece = [toPiece](std::string_view name) { return std::string_view(name.data() + toPiece, name.size()); };
+  const auto inPiece = [toPiece](std::string_view name)
+  { return std::string_view(name.data() + toPiece, name.size()); };
   forEachLine(text, firstNumber, done,
     [&](const char* at, const char* lineEnd, long number)
     {
@@ -150,36 +149,12 @@ PieceCount count(std::string_view piece, const TextDone& done, const TextReader&
     countLines(piece, 0, 1, done, result);
     return result;
   }
-  // Read window by window into one buffer (in huge pages): the mapped text's fresh 4 KiB
-  // pages cost three times as much as the copy (a line walk over a 104 MB file: 150-228
-  // ms mapped, 50-66 ms read so); the parse maps them once, not twice.
-  const ScratchBuffer copy(std::min(window, piece.size()));
-  const char* at = piece.data();
-  const char* end = at + piece.size();
-  while (at < end && result.nulLine == 0)
-  {
-    const size_t wanted = std::min(copy.size(), static_cast<size_t>(end - at));
-    const size_t got = read(at, wanted, copy.data());
-    const char* lastLineEnd = static_cast<const char*>(memrchr(copy.data(), '\n', got));
-    // Whole lines only; the text's end ends the last one.
-    size_t whole = at + got == end ? got : lastLineEnd ? static_cast<size_t>(lastLineEnd - copy.data()) + 1 : 0;
-    std::string_view text(copy.data(), whole);
-    std::ptrdiff_t toPiece = at - copy.data();
-    if (got < wanted && at + got != end)
+  forEachCopy(piece, read, window,
+    [&](std::string_view text, std::ptrdiff_t toPiece)
     {
-      whole = 0; // a failed read: the rest is counted from the mapping itself
-    }
-    if (whole == 0)
-    {
-      // A line longer than the window (or a failed read): counted where it lies.
-      const char* lineEnd = static_cast<const char*>(std::memchr(at, '\n', static_cast<size_t>(end - at)));
-      whole = lineEnd ? static_cast<size_t>(lineEnd - at) + 1 : static_cast<size_t>(end - at);
-      text = std::string_view(at, whole);
-      toPiece = 0;
-    }
-    countLines(text, toPiece, result.counts.lines + 1, nullptr, result);
-    at += whole;
-  }
+      countLines(text, toPiece, result.counts.lines + 1, nullptr, result);
+      return result.nulLine == 0;
+    });
   return result;
 }
 }

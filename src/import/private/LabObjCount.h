@@ -5,6 +5,7 @@
 #define LabObjCount_h
 
 #include "LabObjData.h"
+#include "LabObjLines.h"
 
 #include <cstddef>
 #include <functional>
@@ -45,12 +46,9 @@ struct PieceCount
   long nulLine = 0; // the piece's line (1-based) with a NUL byte; 0 when none
 };
 
-/// Copies `bytes` of the text at `at` into `into`; returns how many it copied (fewer: it failed).
-using TextReader = std::function<size_t(const char* at, size_t bytes, char* into)>;
-
 /// Counts a piece of the text; with `read`, from copies of it, `window` bytes at a time
 /// (a line longer than that, or what a read failed to copy, from the text itself).
-PieceCount count(std::string_view piece, const TextDone& done, const TextReader& read = {}, size_t window = 8 << 20);
+PieceCount count(std::string_view piece, const TextDone& done, const TextReader& read = {}, size_t window = copyWindow);
 
 /// Why a file with these counts cannot be imported (the arrays index with 32 bits, and
 /// a face's n corners become up to 3n point ids), or empty when it can.

@@ -88,6 +88,9 @@ struct ObjData
 
 /// Called with a stretch of text [begin, end) that the parse has finished reading.
 using TextDone = std::function<void(const char* begin, const char* end)>;
+
+/// Copies `bytes` of the text at `at` into `into`; returns how many it copied (fewer: it failed).
+using TextReader = std::function<size_t(const char* at, size_t bytes, char* into)>;
 }
 
 #endif

@@ -93,7 +93,7 @@ ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const ParseOpt
   const TextDone& done = options.done;
   const std::vector<std::string_view> pieces = cutIntoPieces(text, n);
   std::vector<PieceCount> counted(n);
-  forEachPiece(n, [&](size_t k) { counted[k] = count(pieces[k], done, options.read); });
+  forEachPiece(n, [&](size_t k) { counted[k] = count(pieces[k], done, options.read, options.window); });
 
   ObjData data;
   std::vector<PieceStart> starts;
@@ -131,7 +131,7 @@ ObjData parseObj(std::string_view text, Diagnostics& diagnostics, const ParseOpt
   {
     parsed[k] = Piece();
     parsed[k].report.setFile(diagnostics.file());
-    parsePiece(pieces[k], starts[k], data, parsed[k], done);
+    parsePiece(pieces[k], starts[k], data, parsed[k], done, options.read, options.window);
   };
   forEachPiece(n, parse);
   Merger merger(data);

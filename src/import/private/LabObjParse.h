@@ -20,8 +20,10 @@ struct ParseOptions
   size_t pieces = 0;
   /// Hears of the text already parsed, so that its pages can be dropped.
   TextDone done;
-  /// Copies of the text for the count (a mapped file's, read with pread), or none.
+  /// Copies of the text for the count and the parse (a mapped file's, read with pread), or none.
   TextReader read;
+  /// Bytes copied at a time with `read`.
+  size_t window = copyWindow;
 };
 
 /// Parses OBJ text; problems go to `diagnostics` (an error when the text cannot be OBJ),

@@ -330,16 +330,35 @@ private:
 };
 }
 
-void parsePiece(std::string_view text, const PieceStart& start, ObjData& shared, Piece& piece, const TextDone& done)
+void parsePiece(std::string_view text, const PieceStart& start, ObjData& shared, Piece& piece, const TextDone& done,
+  const TextReader& read, size_t window)
 {
   Parser parser(start, shared, piece);
-  forEachLine(text, start.before.lines + 1, done,
-    [&parser](const char* at, const char* lineEnd, long number)
-    {
-      LineReader in(at, lineEnd);
-      parser.line(in, number);
-      return true;
-    });
+  long next = start.before.lines + 1;
+  const auto parseLines = [&](std::string_view lines, const TextDone& linesDone)
+  {
+    forEachLine(lines, next, linesDone,
+      [&](const char* at, const char* lineEnd, long number)
+      {
+        LineReader in(at, lineEnd);
+        parser.line(in, number);
+        next = number + 1;
+        return true;
+      });
+  };
+  if (!read)
+  {
+    parseLines(text, done);
+  }
+  else
+  {
+    forEachCopy(text, read, window,
+      [&](std::string_view lines, std::ptrdiff_t toPiece)
+      {
+        parseLines(lines, toPiece == 0 ? done : nullptr); // the text itself: its pages can go
+        return true;
+      });
+  }
   piece.elements = parser.elements();
   piece.corners = parser.corners();
 }

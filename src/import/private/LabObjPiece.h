@@ -24,8 +24,10 @@ struct Piece
   Diagnostics report;
 };
 
-/// Parses `text` into `shared` (sized for all pieces) and `piece`.
-void parsePiece(std::string_view text, const PieceStart& start, ObjData& shared, Piece& piece, const TextDone& done);
+/// Parses `text` into `shared` (sized for all pieces) and `piece`; with `read`, from copies
+/// of it, as the count reads them.
+void parsePiece(std::string_view text, const PieceStart& start, ObjData& shared, Piece& piece, const TextDone& done,
+  const TextReader& read = {}, size_t window = copyWindow);
 }
 
 #endif
