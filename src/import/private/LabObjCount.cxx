@@ -16,17 +16,44 @@ namespace
 /// Bytes searched for a NUL at a time: small enough to stay in the cache for the count.
 constexpr std::ptrdiff_t nulStretch = 64 << 10;
 
-/// How many words LineReader reads in `text`, with no branch per character: word ends
-/// were mispredicted (two thirds of the count's samples in perf annotate).
+/// isBlank in byte-wide comparisons, which the compiler vectorises, unlike isBlank's 64-bit
+/// shift (kept for the parser's loops, which perf found slower with these comparisons).
+constexpr bool isBlankByte(char c)
+{
+  const auto byte = static_cast<unsigned char>(c);
+  return (byte == ' ') | ((static_cast<unsigned char>(byte - '\t') <= '\r' - '\t') & (byte != '\n'));
+}
+
+constexpr bool sameAsIsBlank()
+{
+  for (int c = 0; c < 256; ++c)
+  {
+    if (isBlankByte(static_cast<char>(c)) != isBlank(static_cast<char>(c)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(sameAsIsBlank(), "isBlankByte is isBlank");
+
+/// How many words LineReader reads in `text`, with no branch per character (word ends
+/// were mispredicted: two thirds of the count's samples in perf annotate), each word's
+/// start found from two characters rather than from the state the one before left: a
+/// loop the compiler vectorises (f lines' words 2.5 times as fast).
 size_t wordsIn(std::string_view text)
 {
-  size_t words = 0;
-  bool afterBlank = true;
-  for (const char c : text)
+  if (text.empty())
   {
-    const bool blank = isBlank(c);
+    return 0;
+  }
+  const char* c = text.data();
+  size_t words = !isBlankByte(c[0]);
+  for (size_t i = 1; i < text.size(); ++i)
+  {
+    const bool afterBlank = isBlankByte(c[i - 1]);
+    const bool blank = isBlankByte(c[i]);
     words += afterBlank & !blank;
-    afterBlank = blank;
   }
   return words;
 }

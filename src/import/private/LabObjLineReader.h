@@ -14,7 +14,7 @@
 namespace lablight::obj
 {
 /// ' ', '\t', '\r', '\f' or '\v'; with no branch, so that loops counting words have none.
-inline bool isBlank(char c)
+constexpr bool isBlank(char c)
 {
   constexpr std::uint64_t blanks = 1ull << ' ' | 1ull << '\t' | 1ull << '\r' | 1ull << '\f' | 1ull << '\v';
   const auto byte = static_cast<unsigned char>(c);
