@@ -31,7 +31,9 @@ inline void* allocateHugePages(std::size_t bytes)
   {
     throw std::bad_alloc();
   }
-  madvise(memory, rounded, MADV_HUGEPAGE); // only advice: without it, 4 KiB pages
+  // Only advice: without it, 4 KiB pages. Up to the nearest whole huge page: a last one
+  // less than half used stays in 4 KiB pages (4.02 MB of texture coordinates took 6 MiB).
+  madvise(memory, (bytes + hugePage / 2) / hugePage * hugePage, MADV_HUGEPAGE);
   return memory;
 }
 
