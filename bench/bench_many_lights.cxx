@@ -1,8 +1,8 @@
 // Frame times of the lab8 scene (data/scenes/lab8.json, its directional light kept) under 1 to
 // 256 point lights spread over it, tile-culled and unculled (LABLIGHT_LIGHT_CULLING=off) in
-// alternate frames; 1280x720 on EGL, medians of 5 frames each, markers hidden. The lights are
-// the Ogre3D table's shortest row (range 7) or, with --lamps, small lamps (Kq 2000) that
-// culling can skip. Machine-readable:
+// alternate pairs of frames (the first of each builds the grid); 1280x720 on EGL, medians of
+// 5 frames each, markers hidden. The lights are the Ogre3D table's shortest row (range 7) or,
+// with --lamps, small lamps (Kq 2000) that culling can skip. Machine-readable:
 //   env -u DISPLAY build/bin/bench_many_lights [--lamps] --benchmark_format=json
 #include "LabBackend.h"
 #include "LabFrameTimer.h"
@@ -74,9 +74,13 @@ void ManyPointLights(benchmark::State& state)
   {
     for (int frame = -1; frame < frames; ++frame) // one frame each to compile and warm up
     {
+      // After each switch an untimed frame builds the light grid: the timed one is a frame
+      // of a still view (a camera move rebuilds it: README, Many lights).
       setenv("LABLIGHT_LIGHT_CULLING", "tiles", 1);
+      labbench::frameMs(window);
       const double culledMs = labbench::frameMs(window);
       setenv("LABLIGHT_LIGHT_CULLING", "off", 1);
+      labbench::frameMs(window);
       const double unculledMs = labbench::frameMs(window);
       if (frame >= 0)
       {

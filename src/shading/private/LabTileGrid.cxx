@@ -202,7 +202,8 @@ Row fillRow(const TileGrid& grid, const Culling& c, int y, std::atomic<size_t>& 
   row.clusters.assign(2 * size_t(grid.tilesX) * grid.slices, 0.0f);
   const std::array<double, 2> column{ c.slicing.depths(0)[0], c.slicing.depths(grid.slices - 1)[1] };
   std::vector<Candidate> reaching, candidates;
-  std::vector<int> list;
+  std::vector<int> list, last;
+  size_t first = 0; // of the last list
   for (int x = 0; x < grid.tilesX; ++x)
   {
     const Cell whole = cellAt(c.projection, grid.tileSize, c.width, c.height, x, y, column);
@@ -224,14 +225,20 @@ Row fillRow(const TileGrid& grid, const Culling& c, int y, std::atomic<size_t>& 
       list = c.steady;
       std::transform(kept, candidates.end(), std::back_inserter(list), [](const Candidate& k) { return k.light; });
       std::sort(list.begin(), list.end()); // in the lights' order, as unculled
-      const size_t at = 2 * (size_t(s) * grid.tilesX + x);
-      row.clusters[at] = float(row.indices.size());
-      row.clusters[at + 1] = float(list.size());
-      row.indices.insert(row.indices.end(), list.begin(), list.end());
-      if ((total += list.size()) > size_t(maxIndices))
+      // A list like the last one is shared: fewer indices, and fragments read the same ones.
+      if (list != last)
       {
-        return row; // too many: the grid gets larger tiles
+        first = row.indices.size();
+        row.indices.insert(row.indices.end(), list.begin(), list.end());
+        last = list;
+        if ((total += list.size()) > size_t(maxIndices))
+        {
+          return row; // too many: the grid gets larger tiles
+        }
       }
+      const size_t at = 2 * (size_t(s) * grid.tilesX + x);
+      row.clusters[at] = float(first);
+      row.clusters[at + 1] = float(list.size());
     }
   }
   return row;
@@ -334,6 +341,17 @@ TileGrid buildTileGrid(const std::vector<LightParameters>& points, const Culling
   while (!fill(grid, c, tile))
   {
     tile *= 2; // huge images under many lights: larger tiles
+  }
+  double listed = 0;
+  for (size_t i = 1; i < grid.tiles.size(); i += 2)
+  {
+    listed += grid.tiles[i];
+  }
+  if (mode == CullingMode::Tiles && listed > 0.9 * double(points.size()) * double(grid.tiles.size() / 2))
+  {
+    // The clusters keep nearly every light: one list of them all, which every fragment reads,
+    // draws faster on llvmpipe (and is the contract itself).
+    return buildTileGrid(points, bound, projection, width, height, CullingMode::Off);
   }
   return grid;
 }
