@@ -2,7 +2,6 @@
 // reference, what the clusters leave out against the bound, and lab8 under 64 lights drawn
 // with the clusters against every light everywhere.
 #include "LabLightCulling.h"
-#include "LabLightRig.h"
 #include "LabLightingReference.h"
 #include "LabLights.h"
 #include "LabScene.h"

@@ -92,12 +92,6 @@ Slicing slicing(const std::array<double, 16>& projection)
   return s;
 }
 
-struct Cluster
-{
-  Point a, b;
-  double reach = 0;
-};
-
 // A cell of the view (a tile's column, or a cluster) as the segment of its tile's middle ray
 // through its depths, and how far from that segment its corners, and so all of it, reach: a
 // light is at least the distance to the segment less that far from any point of it.
@@ -347,7 +341,7 @@ TileGrid buildTileGrid(const std::vector<LightParameters>& points, const Culling
   {
     listed += grid.tiles[i];
   }
-  if (mode == CullingMode::Tiles && listed > 0.9 * double(points.size()) * double(grid.tiles.size() / 2))
+  if (!c.fading.empty() && listed > 0.9 * double(points.size()) * double(grid.tiles.size() / 2))
   {
     // The clusters keep nearly every light: one list of them all, which every fragment reads,
     // draws faster on llvmpipe (and is the contract itself).
