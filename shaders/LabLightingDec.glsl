@@ -6,7 +6,9 @@
 // LAB_INDEX_ROW, LAB_PHONG and
 // LAB_SRGB (0 or 1), and LAB_DECLARE_UNIFORMS when the uniforms are not VTK custom uniforms
 // (which VTK then declares itself); each map's sampler as LAB_DIFFUSE_MAP, LAB_SPECULAR_MAP,
-// LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one.
+// LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one; LAB_SHADOWS, the shadow maps in use,
+// with each light's map in labDirShadow, labPointShadow and labSpotShadow (-1: none), and
+// LAB_SHADOW_MAP while a shadow map is drawn.
 // Everything here compiles on its own: VTK's shaders that the lab does not light keep it unused.
 
 #if LAB_DECLARE_UNIFORMS
@@ -42,6 +44,18 @@ uniform mat4 labDiffuseTransform; // each map's own -s/-o, after undoing VTK's t
 uniform mat4 labSpecularTransform;
 uniform mat4 labEmissiveTransform;
 uniform mat4 labAlphaTransform;
+#if LAB_SHADOWS > 0
+// vtkLabShadowMaps (src/shading/private/vtkLabShadowMaps.h): every map a tile of one depth atlas.
+uniform sampler2DShadow labShadowAtlas;
+uniform mat4 labShadowMatrix[LAB_MAX_SHADOW_TILES]; // eye space to the atlas and the depth it holds
+uniform vec4 labShadowTile[LAB_MAX_SHADOW_TILES];   // each tile's texels in the atlas: min, max
+uniform vec3 labShadowAxis[LAB_MAX_SHADOW_TILES];   // the way each tile's view looks, eye space
+uniform vec4 labShadowMap[LAB_MAX_SHADOWS];         // first tile, texel width, kind (0 parallel, 1 spot, 2 cube)
+uniform vec3 labShadowPosition[LAB_MAX_SHADOWS];    // the light, eye space
+uniform mat3 labEyeToWorld;                         // a point light's faces are the world's axes
+uniform vec2 labShadowTexel;                        // one atlas texel
+uniform int labShadowRadius;                        // the filter's half side, in texels
+#endif
 #endif
 
 float labAttenuation(vec3 k, float d)
@@ -112,3 +126,45 @@ vec2 labMapCoordinate(mat4 transform, vec2 tcoord)
   vec4 t = transform * vec4(tcoord, 0.0, 1.0);
   return t.xy / t.w;
 }
+
+#if LAB_SHADOWS > 0
+// The share of a light that reaches P past the casters in its shadow map s: 1 lit, 0 hidden,
+// between at a soft edge (percentage-closer filtering over (2r+1)^2 taps, each a bilinear mix
+// of four comparisons). Before the lookup P moves off its surface, along N as far as the
+// filter reaches sideways times the sine of the surface's tilt from the map's view (so that
+// the taps beside P, which see the surface nearer or farther, do not shadow it), and half a
+// texel towards the light, both in texels of the map where P falls.
+float labShadowLit(int s, vec3 P, vec3 N, vec3 L)
+{
+  vec4 map = labShadowMap[s];
+  int tile = int(map.x);
+  float texel = map.y;
+  if (map.z > 0.5)
+  {
+    vec3 fromLight = P - labShadowPosition[s];
+    texel *= length(fromLight);
+    if (map.z > 1.5)
+    {
+      vec3 d = labEyeToWorld * fromLight;
+      vec3 a = abs(d);
+      tile += a.x >= a.y && a.x >= a.z ? (d.x > 0.0 ? 0 : 1) : (a.y >= a.z ? (d.y > 0.0 ? 2 : 3) : (d.z > 0.0 ? 4 : 5));
+    }
+  }
+  float cosine = abs(dot(N, labShadowAxis[tile]));
+  float sine = sqrt(max(1.0 - cosine * cosine, 0.0));
+  vec3 biased = P + texel * (N * ((float(labShadowRadius) + 1.0) * sine) + L * 0.5);
+  vec4 c = labShadowMatrix[tile] * vec4(biased, 1.0);
+  vec3 at = c.xyz / c.w;
+  vec4 rect = labShadowTile[tile];
+  float lit = 0.0;
+  for (int y = -labShadowRadius; y <= labShadowRadius; ++y)
+  {
+    for (int x = -labShadowRadius; x <= labShadowRadius; ++x)
+    {
+      lit += texture(labShadowAtlas, vec3(clamp(at.xy + vec2(x, y) * labShadowTexel, rect.xy, rect.zw), at.z));
+    }
+  }
+  float side = float(2 * labShadowRadius + 1);
+  return lit / (side * side);
+}
+#endif

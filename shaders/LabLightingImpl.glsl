@@ -1,7 +1,7 @@
   // The lab's lighting in place of VTK's final lit colour (declarations: LabLightingDec.glsl).
   // VTK's colour code gave diffuseColor (Kd), specularColor (Ks) and opacity (d); its normal
   // code normalVCVSOutput; vertexVC is the eye-space position. LabShaderCode.cxx puts
-  // labDirLit[i] and labSpotLit[i], the shadow map's share of each light, before this.
+  // labDirLit[i] and labSpotLit[i], VTK's shadow-map pass's share of each light, before this.
   vec3 labBase = labDecode(diffuseColor); // Kd x diffuse map texel
   vec3 labSpec = labDecode(specularColor); // Ks x specular map texel (a map is data: not decoded)
   vec3 labGlow = labDecode(labEmission);   // Ke x emissive map texel
@@ -24,6 +24,9 @@
   {
     discard; // a cut-out: leaves, fences, decals
   }
+#ifdef LAB_SHADOW_MAP
+  gl_FragData[0] = vec4(0.0, 0.0, 0.0, 1.0); // a shadow map keeps the depth alone (VTK discards alpha 0)
+#else
   // Ns 0 is common in exported files; pow(x, 0) would paint the object white.
   float labN_s = clamp(labShininess, 1.0, 1000.0);
   vec3 labP = vertexVC.xyz;
@@ -33,8 +36,12 @@
   LabTerms labTerms = LabTerms(vec3(0.0), vec3(0.0), vec3(0.0));
   for (int i = 0; i < LAB_DIR_LIGHTS; ++i)
   {
-    labAddLight(labTerms, normalize(-labDirDirection[i]), labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i],
-      labDirLit[i], labN, labV, labN_s);
+    vec3 L = normalize(-labDirDirection[i]);
+    float lit = labDirLit[i];
+#if LAB_SHADOWS > 0
+    lit *= labDirShadow[i] < 0 ? 1.0 : labShadowLit(labDirShadow[i], labP, labN, L);
+#endif
+    labAddLight(labTerms, L, labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i], lit, labN, labV, labN_s);
   }
 #if LAB_UNROLLED_POINT_LIGHTS >= 0
   // A few point lights: uniforms, the loop unrolled, every light everywhere (llvmpipe draws
@@ -43,8 +50,12 @@
   {
     vec3 toLight = labPointPosition[i] - labP;
     float d = length(toLight);
+    float lit = 1.0;
+#if LAB_SHADOWS > 0
+    lit = labPointShadow[i] < 0 ? 1.0 : labShadowLit(labPointShadow[i], labP, labN, toLight / d);
+#endif
     labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labDecode(labPointColour[i]),
-      labPointAmbient[i], labPointSpecular[i], 1.0, labN, labV, labN_s);
+      labPointAmbient[i], labPointSpecular[i], lit, labN, labV, labN_s);
   }
 #else
   // The point lights of this fragment's cluster: all but the faintest there, which add up to
@@ -57,11 +68,16 @@
   {
     int e = int(labList.x) + j;
     int i = int(texelFetch(labTileIndices, ivec2(e % LAB_INDEX_ROW, e / LAB_INDEX_ROW), 0).r);
-    vec3 toLight = texelFetch(labPointLights, ivec2(0, i), 0).xyz - labP;
+    vec4 position = texelFetch(labPointLights, ivec2(0, i), 0); // w: its shadow map, -1 none
+    vec3 toLight = position.xyz - labP;
     float d = length(toLight);
     vec4 colour = texelFetch(labPointLights, ivec2(1, i), 0);
     vec4 k = texelFetch(labPointLights, ivec2(2, i), 0);
-    labAddLight(labTerms, toLight / d, labAttenuation(k.xyz, d) * labDecode(colour.rgb), colour.a, k.w, 1.0, labN,
+    float lit = 1.0;
+#if LAB_SHADOWS > 0
+    lit = position.w < 0.0 ? 1.0 : labShadowLit(int(position.w), labP, labN, toLight / d);
+#endif
+    labAddLight(labTerms, toLight / d, labAttenuation(k.xyz, d) * labDecode(colour.rgb), colour.a, k.w, lit, labN,
       labV, labN_s);
   }
 #endif
@@ -70,9 +86,12 @@
     vec3 toLight = labSpotPosition[i] - labP;
     float d = length(toLight);
     vec3 L = toLight / d;
+    float lit = labSpotLit[i] * labSpotCone(L, labSpotDirection[i], labSpotCosInner[i], labSpotCosOuter[i]);
+#if LAB_SHADOWS > 0
+    lit *= labSpotShadow[i] < 0 ? 1.0 : labShadowLit(labSpotShadow[i], labP, labN, L);
+#endif
     labAddLight(labTerms, L, labAttenuation(labSpotAttenuation[i], d) * labDecode(labSpotColour[i]), labSpotAmbient[i],
-      labSpotSpecular[i], labSpotLit[i] * labSpotCone(L, labSpotDirection[i], labSpotCosInner[i], labSpotCosOuter[i]),
-      labN, labV, labN_s);
+      labSpotSpecular[i], lit, labN, labV, labN_s);
   }
   vec3 labColour = (labTerms.ambient + labTerms.diffuse) * labBase + labTerms.specular * labSpec + labGlow;
 #ifdef LAB_EDGE_COLOUR
@@ -81,3 +100,4 @@
   // VTK's own convention for selections and vertices (ambient 1, diffuse 0): its colour stays.
   bool labOverlay = ambientIntensity == 1.0 && diffuseIntensity == 0.0;
   gl_FragData[0] = labOverlay ? vec4(ambientColor, opacity) : vec4(labEncode(min(labColour, vec3(1.0))), opacity);
+#endif

@@ -52,6 +52,8 @@ Scene sceneOf(const Options& options)
   given.shading = options.shading;
   given.colorSpace = options.colorSpace;
   given.antiAliasing = options.antiAliasing;
+  given.shadowResolution = options.shadowResolution;
+  given.shadowKernel = options.shadowKernel;
   if (!options.lights.empty())
   {
     given.lights = options.lights;

@@ -22,8 +22,10 @@ vtk_module_add_module(LabLight::Shading
     private/LabLightRig.cxx
     private/LabShaderCode.cxx
     private/LabShadowBaking.cxx
+    private/LabShadowFrusta.cxx
     private/LabTileGrid.cxx
     private/vtkLabLightGrid.cxx
+    private/vtkLabShadowMaps.cxx
     ${lablight_shader_sources}
   HEADERS vtkLabInstancedMapper.h vtkLabLight.h vtkLabPolyDataMapper.h vtkLabShading.h
   NOWRAP_HEADERS LabAttenuation.h LabColorSpace.h LabLightCulling.h LabLightParameters.h LabLights.h LabShading.h LabShadingModel.h)

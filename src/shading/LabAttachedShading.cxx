@@ -11,8 +11,10 @@
 #include "vtkLabLightGrid.h"
 #include "vtkLabPolyDataMapper.h"
 #include "vtkLabShading.h"
+#include "vtkLabShadowMaps.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
@@ -62,6 +64,23 @@ public:
     const lablight::GridUniforms grid =
       vtkLabLightGrid::Of(renderer)->Prepare(renderer, rig, lablight::ColorSpace::Linear);
     lablight::setLabUniforms(shaders->GetFragmentCustomUniforms(), lablight::labUniformValues(this->Actor, rig, grid));
+    // Declared now: the shadow maps may be drawn with this shader before SetShadowUniforms.
+    lablight::setShadowUniforms(shaders->GetFragmentCustomUniforms(), lablight::paddedShadowUniforms({}));
+    this->HasShadows = rig.shadowMaps > 0;
+  }
+
+  // After every attached actor's shaders and uniforms, before the props draw: the shadow maps
+  // (drawn with those shaders where they changed) and their uniforms.
+  void SetShadowUniforms()
+  {
+    if (!this->Actor || !this->Renderer)
+    {
+      return;
+    }
+    auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(this->Actor->GetShaderProperty());
+    const lablight::ShadowUniforms shadows =
+      this->HasShadows ? vtkLabShadowMaps::Of(this->Renderer)->Prepare(this->Renderer) : lablight::ShadowUniforms{};
+    lablight::setShadowUniforms(shaders->GetFragmentCustomUniforms(), lablight::paddedShadowUniforms(shadows));
   }
 
 private:
@@ -119,6 +138,7 @@ private:
 
   std::string Declarations;
   std::vector<lablight::Replacement> Replacements;
+  bool HasShadows = false;
 };
 
 // Whether the mapper draws through vtkOpenGLPolyDataMapper's shaders, which the lab's
@@ -157,7 +177,13 @@ bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model
   shading->Actor = actor;
   shading->Renderer = renderer;
   shading->Look.model = model;
-  renderer->AddObserver(vtkCommand::StartEvent, shading);
+  // Shaders first (priority 1), then the shadow maps and their uniforms (priority -1).
+  renderer->AddObserver(vtkCommand::StartEvent, shading, 1.0);
+  vtkNew<vtkCallbackCommand> shadows;
+  shadows->SetClientData(shading.Get());
+  shadows->SetCallback(
+    [](vtkObject*, unsigned long, void* shading, void*) { static_cast<AttachedShading*>(shading)->SetShadowUniforms(); });
+  renderer->AddObserver(vtkCommand::StartEvent, shadows, -1.0);
   keys->Set(vtkLabShading::ATTACHED_SHADING(), shading);
   return true;
 }

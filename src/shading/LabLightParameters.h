@@ -58,7 +58,8 @@ struct LightParameters
   bool followCamera = false;                       // given in camera coordinates, moving with the camera
   double innerCone = defaultInnerCone;             // spot: degrees from the axis, full light inside
   double outerCone = defaultOuterCone;             // spot: no diffuse or specular light outside
-  bool shadows = false;                            // directional and spot: casts shadows
+  bool shadows = false;                            // casts shadows (vtkLabLight::Shadows)
+  int shadowMap = -1; // the light rig's: its shadow map among the renderer's, -1 none
 
   bool isPoint() const { return this->type == Type::Point; }
   bool isSpot() const { return this->type == Type::Spot; }

@@ -44,8 +44,9 @@ vtkSmartPointer<vtkLabLight> makeLight(const LightParameters& parameters)
     light->SetPosition(-direction[0], -direction[1], -direction[2]);
     light->SetFocalPoint(0, 0, 0);
   }
-  // VTK's shadow-map pass makes a map for every directional and spot light; it darkens
-  // by the light's ShadowAttenuation, 0 for a light that casts none.
+  light->SetShadows(parameters.shadows);
+  // For VTK's own shadow passes, which make a map for every directional and spot light and
+  // darken by its ShadowAttenuation: 0 for a light that casts none.
   light->SetShadowAttenuation(parameters.shadows ? 1.0 : 0.0);
   if (parameters.followCamera)
   {

@@ -19,6 +19,9 @@ constexpr int maxPointLights = 1024;
 /// light grid's textures on llvmpipe where there are few (README, "Many lights").
 constexpr int maxUnrolledPointLights = 8;
 constexpr int maxSpotLights = 8;
+/// The most lights of all kinds together that cast shadows in a frame; more cast none,
+/// with one warning.
+constexpr int maxShadowedLights = 8;
 
 /// The light the parameters describe: world space, or camera space when it follows the
 /// camera (VTK's camera light); a point light's range picks its Ogre3D row.

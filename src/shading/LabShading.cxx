@@ -1,18 +1,14 @@
 #include "LabShading.h"
 
+#include "vtkLabLight.h"
 #include "vtkLabPolyDataMapper.h"
+#include "vtkLabShadowMaps.h"
+
+#include <vtkLightCollection.h>
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
-#include <vtkNew.h>
-#include <vtkRenderPass.h>
-#include <vtkRenderPassCollection.h>
-#include <vtkRenderStepsPass.h>
-#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkSequencePass.h>
-#include <vtkShadowMapBakerPass.h>
-#include <vtkShadowMapPass.h>
 
 #include <cstring>
 #include <map>
@@ -95,34 +91,28 @@ bool applyLabShading(vtkActor* actor, ShadingModel model)
   return plain != nullptr;
 }
 
-void setShadows(vtkRenderer* renderer, bool on, int resolution)
+void setShadowSettings(vtkRenderer* renderer, const ShadowSettings& settings)
 {
-  // The shadow passes' maps must be released before the passes go (VTK's baker leaks them
-  // otherwise); a renderer never drawn has none.
-  if (vtkRenderPass* pass = renderer->GetPass(); pass && renderer->GetRenderWindow())
+  vtkLabShadowMaps::Of(renderer)->SetSettings(settings);
+}
+
+ShadowSettings shadowSettings(vtkRenderer* renderer)
+{
+  return vtkLabShadowMaps::Of(renderer)->GetSettings();
+}
+
+void setShadows(vtkRenderer* renderer, bool on)
+{
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
   {
-    pass->ReleaseGraphicsResources(renderer->GetRenderWindow());
+    if (auto* lab = vtkLabLight::SafeDownCast(light))
+    {
+      lab->SetShadows(on);
+    }
   }
-  if (!on)
-  {
-    renderer->SetPass(nullptr);
-    return;
-  }
-  auto* renderSteps = vtkRenderStepsPass::SafeDownCast(renderer->GetPass());
-  if (!renderSteps)
-  {
-    vtkNew<vtkRenderStepsPass> steps;
-    renderer->SetPass(steps);
-    renderSteps = steps;
-  }
-  vtkNew<vtkShadowMapPass> shadows;
-  shadows->GetShadowMapBakerPass()->SetResolution(resolution);
-  vtkNew<vtkRenderPassCollection> passes;
-  passes->AddItem(shadows->GetShadowMapBakerPass());
-  passes->AddItem(shadows);
-  vtkNew<vtkSequencePass> opaque;
-  opaque->SetPasses(passes);
-  renderSteps->SetOpaquePass(opaque);
 }
 
 void forEachActor(vtkRenderer* renderer, const std::function<void(vtkActor*)>& visit)

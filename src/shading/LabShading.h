@@ -29,12 +29,21 @@ bool applyLabShading(vtkActor* actor, ShadingModel model = ShadingModel::BlinnPh
 /// fragment shader replacements give way to the lab's. Attaching again switches the model.
 bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model = ShadingModel::BlinnPhong);
 
-/// Draws shadows for the renderer's directional and spot lights whose ShadowAttenuation is
-/// above 0 (makeLight gives 1 to lights with `shadows`): VTK's shadow-map pass, with maps of
-/// `resolution` texels a side, in place of the renderer's opaque pass; its other steps
-/// (translucency, overlays) stay. The lab's code takes the maps' factors (a hidden fragment
-/// keeps the light's ambient term). Off: the renderer's default passes again.
-void setShadows(vtkRenderer* renderer, bool on, int resolution = 2048);
+/// Shadows are the lab shading's own: a vtkLabLight with Shadows on (makeLight's `shadows`)
+/// casts them, of any kind, up to maxShadowedLights a frame; the lab draws their maps (one
+/// depth atlas a renderer) when a light, an opaque caster or these settings change, not when
+/// the camera moves. Where an opaque surface is between a fragment and the light, the light
+/// gives only its ambient term.
+struct ShadowSettings
+{
+  int resolution = 2048; // a directional or spot map's side in texels; a point light's six faces half that
+  int kernel = 3;        // the side of the percentage-closer filter in texels: 1, 3, 5 or 7
+};
+void setShadowSettings(vtkRenderer* renderer, const ShadowSettings& settings);
+ShadowSettings shadowSettings(vtkRenderer* renderer);
+
+/// Turns shadows on or off for every vtkLabLight of the renderer.
+void setShadows(vtkRenderer* renderer, bool on);
 
 /// Calls `visit` with each actor of the renderer, in the renderer's order.
 void forEachActor(vtkRenderer* renderer, const std::function<void(vtkActor*)>& visit);

@@ -20,6 +20,7 @@ void vtkLabLight::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AmbientStrength: " << this->AmbientStrength << "\n";
   os << indent << "SpecularStrength: " << this->SpecularStrength << "\n";
   os << indent << "InnerConeAngle: " << this->InnerConeAngle << "\n";
+  os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";
 }
 
 double vtkLabLight::AmbientStrengthOf(vtkLight* light)
@@ -48,5 +49,6 @@ vtkLight* vtkLabLight::ShallowClone()
   clone->AmbientStrength = this->AmbientStrength;
   clone->SpecularStrength = this->SpecularStrength;
   clone->InnerConeAngle = this->InnerConeAngle;
+  clone->Shadows = this->Shadows;
   return clone;
 }

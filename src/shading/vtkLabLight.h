@@ -11,6 +11,9 @@
 //                        the inner one (a plain vtkLight's is its ConeAngle: a hard edge);
 //                        its axis from Position towards FocalPoint; VTK's Exponent is unused
 //   switched off       = ignored
+//   Shadows here       = casts shadows under the lab shading: shadow maps that the lab
+//                        draws itself (vtkLabShadowMaps), any kind of light; VTK's own
+//                        shadow passes read vtkLight's ShadowAttenuation instead
 // AmbientColor and SpecularColor of vtkLight are not used.
 #ifndef vtkLabLight_h
 #define vtkLabLight_h
@@ -39,6 +42,12 @@ public:
   /// A spot light's inner cone: a vtkLabLight's own, at most its ConeAngle; else ConeAngle.
   static double InnerConeAngleOf(vtkLight* light);
 
+  /// Whether the light casts shadows in the lab shading (off by default): where something
+  /// opaque stands between a fragment and the light, the light gives only its ambient term.
+  vtkSetMacro(Shadows, bool);
+  vtkGetMacro(Shadows, bool);
+  vtkBooleanMacro(Shadows, bool);
+
   vtkLight* ShallowClone() override;
 
 protected:
@@ -48,6 +57,7 @@ protected:
   double AmbientStrength;
   double SpecularStrength;
   double InnerConeAngle = -1;
+  bool Shadows = false;
 
 private:
   vtkLabLight(const vtkLabLight&) = delete;

@@ -4,11 +4,14 @@
 #include "LabShaderCode.h"
 #include "LabShadowBaking.h"
 #include "vtkLabLightGrid.h"
+#include "vtkLabShadowMaps.h"
 
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLVertexBufferObjectGroup.h>
 #include <vtkProperty.h>
+#include <vtkTexture.h>
+#include <vtkRenderer.h>
 #include <vtkShaderProgram.h>
 
 #include <map>
@@ -72,6 +75,25 @@ void vtkLabPolyDataMapper::SetUseMaps(bool use)
   }
 }
 
+void vtkLabPolyDataMapper::RenderPiece(vtkRenderer* ren, vtkActor* actor)
+{
+  // The maps are drawn by every prop, this one too, which leaves its textures unbound: they
+  // are bound again for the draw that follows.
+  if (!ren->GetSelector() && vtkLabShadowMaps::Of(ren)->Update(ren))
+  {
+    actor->GetProperty()->Render(actor, ren);
+    if (actor->GetBackfaceProperty())
+    {
+      actor->GetBackfaceProperty()->BackfaceRender(actor, ren);
+    }
+    if (actor->GetTexture())
+    {
+      actor->GetTexture()->Render(ren);
+    }
+  }
+  this->Superclass::RenderPiece(ren, actor);
+}
+
 bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
 {
   bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
@@ -131,7 +153,13 @@ void vtkLabPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, 
   }
   const lablight::LightRig& rig = this->Internals->Rig;
   // A shadow map needs no lighting: the grid stays the scene camera's, not rebuilt twice a frame.
-  const lablight::GridUniforms grid =
-    vtkLabLightGrid::Of(ren)->Prepare(ren, rig, this->ColorSpace, lablight::bakingShadowMap(actor));
+  const bool baking = lablight::bakingShadowMap(actor);
+  const lablight::GridUniforms grid = vtkLabLightGrid::Of(ren)->Prepare(ren, rig, this->ColorSpace, baking);
   lablight::setLabUniforms(cellBO.Program, lablight::labUniformValues(actor, rig, grid));
+  // A map being drawn is not read.
+  if (rig.shadowMaps > 0 && !baking)
+  {
+    lablight::setShadowUniforms(
+      cellBO.Program, lablight::paddedShadowUniforms(vtkLabShadowMaps::Of(ren)->Prepare(ren)));
+  }
 }

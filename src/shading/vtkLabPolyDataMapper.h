@@ -10,8 +10,8 @@
 //   d = Opacity; Ambient and AmbientColor are unused.
 // Lights are the renderer's (vtkLabLight.h says how their fields are read), sent every frame.
 // What VTK draws unlit (lighting off, lines and points without normals) stays VTK's, and so
-// do its selections and vertices; edges keep their colour; a shadow-map pass's shadows and
-// SSAO apply to the lab's colour.
+// do its selections and vertices; edges keep their colour; the lab's shadows
+// (vtkLabLight::Shadows), VTK's shadow-map pass's and SSAO apply to the lab's colour.
 #ifndef vtkLabPolyDataMapper_h
 #define vtkLabPolyDataMapper_h
 
@@ -53,6 +53,8 @@ protected:
   vtkLabPolyDataMapper();
   ~vtkLabPolyDataMapper() override;
 
+  /// The renderer's shadow maps are brought up to date before the first lab actor draws.
+  void RenderPiece(vtkRenderer* ren, vtkActor* actor) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor) override;
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;

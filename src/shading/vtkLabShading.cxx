@@ -15,6 +15,7 @@ vtkStandardNewMacro(vtkLabShading);
 vtkInformationKeyMacro(vtkLabShading, SHININESS, Double);
 vtkInformationKeyMacro(vtkLabShading, ATTACHED_SHADING, ObjectBase);
 vtkInformationKeyMacro(vtkLabShading, LIGHT_GRID, ObjectBase);
+vtkInformationKeyMacro(vtkLabShading, SHADOW_MAPS, ObjectBase);
 vtkInformationKeyRestrictedMacro(vtkLabShading, EMISSION, DoubleVector, 3);
 
 namespace
@@ -77,4 +78,14 @@ bool vtkLabShading::ApplyToActor(vtkActor* actor, int model)
 bool vtkLabShading::Attach(vtkActor* actor, vtkRenderer* renderer, int model)
 {
   return lablight::attachLabShading(actor, renderer, modelOf(model));
+}
+
+void vtkLabShading::SetShadows(vtkRenderer* renderer, bool on)
+{
+  lablight::setShadows(renderer, on);
+}
+
+void vtkLabShading::SetShadowSettings(vtkRenderer* renderer, int resolution, int kernel)
+{
+  lablight::setShadowSettings(renderer, { resolution, kernel });
 }

@@ -58,6 +58,15 @@ public:
   static vtkInformationObjectBaseKey* ATTACHED_SHADING();
   /// On a renderer's information: its point lights and screen tiles (vtkLabLightGrid).
   static vtkInformationObjectBaseKey* LIGHT_GRID();
+  /// On a renderer's information: its shadow maps (vtkLabShadowMaps).
+  static vtkInformationObjectBaseKey* SHADOW_MAPS();
+
+  /// Shadows for every vtkLabLight of the renderer, or none (lablight::setShadows); one
+  /// light's own: vtkLabLight::SetShadows.
+  static void SetShadows(vtkRenderer* renderer, bool on);
+  /// The renderer's shadow maps: a directional or spot map's side in texels (a point
+  /// light's faces half that; default 2048) and the filter's side (1, 3, 5 or 7; default 3).
+  static void SetShadowSettings(vtkRenderer* renderer, int resolution, int kernel);
 
 protected:
   vtkLabShading() = default;

@@ -126,7 +126,8 @@ TEST_F(SceneFile, EveryMistakeNamesTheFileAndTheKeyPath)
       "lights[0].inner_cone: the inner cone 30 is wider than the outer 20" },
     { R"({"lights": [{"type": "spot", "position": [0,0,0], "direction": [0,-1,0], "outer_cone": 90}]})",
       "lights[0].outer_cone: 90 is out of range [0.001, 89.9]" },
-    { R"({"lights": [{"type": "point", "position": [0,0,0], "shadows": true}]})", "lights[0].shadows: unknown key" },
+    { R"({"shadow_kernel": 4})", "shadow_kernel: expected 1, 3, 5 or 7" },
+    { R"({"shadow_resolution": 8})", "shadow_resolution: 8 is out of range [16, 16384]" },
     { R"({"lights": [{"position": [0,0,0]}]})", "lights[0].type: missing key" },
     { R"({"lights": [{"type": "point"}]})", "lights[0].position: missing key" },
     { R"({"lights": [{"type": "point", "position": [0,0]}]})", "lights[0].position: expected 3 numbers, got 2" },
@@ -241,13 +242,18 @@ TEST(LightOption, ReadsSpotLights)
   EXPECT_EQ(soft.outerCone, lablight::defaultOuterCone);
 }
 
-TEST_F(SceneFile, ReadsSpotLightsAndShadows)
+TEST_F(SceneFile, ReadsSpotLightsAndShadowsOfEveryLight)
 {
   const lablight::Scene scene =
     this->load(R"({"lights": [{"type": "spot", "position": [1, 2, 3], "direction": [0, -1, 0], "inner_cone": 10,
     "outer_cone": 20, "attenuation": [1, 0.09, 0.032], "shadows": true},
-    {"type": "directional", "direction": [0, -1, 0], "shadows": true}]})");
-  ASSERT_TRUE(scene.lights && scene.lights->size() == 2);
+    {"type": "directional", "direction": [0, -1, 0], "shadows": true},
+    {"type": "point", "position": [0, 1, 0], "shadows": true}],
+    "shadow_resolution": 1024, "shadow_kernel": 5})");
+  ASSERT_TRUE(scene.lights && scene.lights->size() == 3);
+  EXPECT_TRUE((*scene.lights)[2].isPoint() && (*scene.lights)[2].shadows);
+  EXPECT_EQ(scene.shadowResolution, 1024);
+  EXPECT_EQ(scene.shadowKernel, 5);
   const LightParameters& spot = (*scene.lights)[0];
   EXPECT_TRUE(spot.isSpot() && spot.shadows);
   EXPECT_EQ(spot.position, (lablight::Vec3{ 1, 2, 3 }));

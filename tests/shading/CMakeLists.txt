@@ -30,4 +30,10 @@ target_link_libraries(test_many_lights PRIVATE LabLightingReference LabLightApp)
 target_include_directories(test_many_lights PRIVATE ${PROJECT_SOURCE_DIR}/src/shading/private)
 lablight_add_backend_test(test_many_lights)
 
+# The lab's shadows against ray-cast visibility, and the maps' life (their private header).
+lablight_add_test_program(test_shadows test_shadows.cxx)
+target_link_libraries(test_shadows PRIVATE LabFeatureScene)
+target_include_directories(test_shadows PRIVATE ${PROJECT_SOURCE_DIR}/src/shading/private)
+lablight_add_backend_test(test_shadows)
+
 lablight_sanitize_tests()

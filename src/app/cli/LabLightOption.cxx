@@ -86,6 +86,11 @@ LightParameters parseLightOption(const std::string& text)
     const size_t equals = parts[i].find('=');
     const std::string key = parts[i].substr(0, equals);
     const std::string value = equals == std::string::npos ? "" : parts[i].substr(equals + 1);
+    if (parts[i] == "shadows")
+    {
+      light.shadows = true;
+      continue;
+    }
     if (equals == std::string::npos)
     {
       fail("expected key=value, got '" + parts[i] + "'");

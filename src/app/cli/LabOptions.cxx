@@ -102,6 +102,8 @@ struct Texts
   std::string cameraViewUp;
   std::string cameraViewAngle;
   std::string maxTexturePixels;
+  std::string shadowResolution;
+  std::string shadowKernel;
   std::string referenceMetric = "vtk";
   std::string referenceThreshold;
   std::string referenceTolerance;
@@ -395,6 +397,25 @@ void convert(const Texts& texts, Options& options)
   {
     options.maxTexturePixels = parseMaxTexturePixels(texts.maxTexturePixels);
   }
+  if (!texts.shadowResolution.empty())
+  {
+    const auto side = parseNumbers(texts.shadowResolution, 1);
+    if (!side || !inside((*side)[0], { 16, 16384 }) || std::floor((*side)[0]) != (*side)[0])
+    {
+      usageError("--shadow-resolution: expected a whole number of texels from 16 to 16384, got '" +
+        texts.shadowResolution + "'");
+    }
+    options.shadowResolution = int((*side)[0]);
+  }
+  if (!texts.shadowKernel.empty())
+  {
+    const auto side = parseNumbers(texts.shadowKernel, 1);
+    if (!side || ((*side)[0] != 1 && (*side)[0] != 3 && (*side)[0] != 5 && (*side)[0] != 7))
+    {
+      usageError("--shadow-kernel: expected 1, 3, 5 or 7, got '" + texts.shadowKernel + "'");
+    }
+    options.shadowKernel = int((*side)[0]);
+  }
   std::error_code error;
   if (!options.textureRoot.empty() && !std::filesystem::is_directory(options.textureRoot, error))
   {
@@ -430,7 +451,10 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--backend", texts.backend, "render backend: auto, osmesa, egl or x")->capture_default_str();
   app.add_option("--shading", texts.shading, "specular model: blinn-phong or phong");
   app.add_flag("--no-maps", options.noMaps, "ignore diffuse and specular maps");
-  app.add_flag("--shadows", options.shadows, "every directional and spot light casts shadows");
+  app.add_flag("--shadows", options.shadows, "every light casts shadows");
+  app.add_option("--shadow-resolution", texts.shadowResolution,
+    "a directional or spot light's shadow map side in texels, a point light's faces half (default 2048)");
+  app.add_option("--shadow-kernel", texts.shadowKernel, "the shadows' soft-edge filter side: 1, 3 (default), 5 or 7");
   app.add_option("--color-space", texts.colorSpace, "linear (the lab's) or srgb");
   app.add_option("--anti-aliasing", texts.antiAliasing, "none, fxaa (the default) or msaa");
   app.add_option("--background", texts.background, "background colour R,G,B in 0..1");
@@ -438,7 +462,8 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
     .add_option("--light", texts.lights,
       "replaces the scene's lights (repeatable): dir:DX,DY,DZ[:color=R,G,B][:ambient=A][:specular=S] "
       "or point:X,Y,Z[:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S] "
-      "or spot:X,Y,Z:dir=DX,DY,DZ[:cone=INNER,OUTER][:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S]")
+      "or spot:X,Y,Z:dir=DX,DY,DZ[:cone=INNER,OUTER][:range=R|:att=KC,KL,KQ][:color=R,G,B][:ambient=A][:specular=S]; "
+      "any of them [:shadows]")
     ->allow_extra_args(false) // one value per --light, so that files may follow
     ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--scalars", texts.scalars,

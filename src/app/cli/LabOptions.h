@@ -27,7 +27,9 @@ struct Options
   Backend backend = Backend::Auto;
   std::optional<ShadingModel> shading; // over the scene's
   bool noMaps = false;
-  bool shadows = false;                     // every directional and spot light casts shadows
+  bool shadows = false;                     // every light casts shadows
+  std::optional<int> shadowResolution;      // over the scene's
+  std::optional<int> shadowKernel;          // over the scene's
   std::optional<ColorSpace> colorSpace;     // over the scene's
   std::optional<AntiAliasing> antiAliasing; // over the scene's
   std::optional<Vec3> background;

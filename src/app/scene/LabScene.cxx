@@ -33,7 +33,8 @@ LightParameters readLight(const Checked& node)
   {
     if (type == "point")
     {
-      node.onlyKeys({ "type", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera" });
+      node.onlyKeys(
+        { "type", "position", "color", "ambient", "specular", "range", "attenuation", "follow_camera", "shadows" });
       light.type = LightParameters::Type::Point;
     }
     else
@@ -352,7 +353,7 @@ Scene loadScene(const std::string& path)
   const json document = readJsonFile(path);
   const Checked root(document, "", path);
   root.onlyKeys({ "version", "description", "camera", "background", "shading", "color_space", "anti_aliasing", "lights",
-    "objects" });
+    "shadow_resolution", "shadow_kernel", "objects" });
   if (root.has("version") && root.at("version").integer(0, 1000) != 1)
   {
     root.at("version").fail("unsupported version (this lablight reads version 1)");
@@ -381,6 +382,19 @@ Scene loadScene(const std::string& path)
   if (root.has("anti_aliasing"))
   {
     scene.antiAliasing = parseAntiAliasing(root.at("anti_aliasing").oneOf({ "none", "fxaa", "msaa" }));
+  }
+  if (root.has("shadow_resolution"))
+  {
+    scene.shadowResolution = int(root.at("shadow_resolution").integer(16, 16384));
+  }
+  if (root.has("shadow_kernel"))
+  {
+    const Checked kernel = root.at("shadow_kernel");
+    scene.shadowKernel = int(kernel.integer(1, 7));
+    if (*scene.shadowKernel % 2 == 0)
+    {
+      kernel.fail("expected 1, 3, 5 or 7");
+    }
   }
   if (root.has("lights"))
   {
@@ -444,5 +458,7 @@ void overlaySettings(Scene& scene, const Scene& given)
   replaceIfGiven(scene.colorSpace, given.colorSpace);
   replaceIfGiven(scene.antiAliasing, given.antiAliasing);
   replaceIfGiven(scene.lights, given.lights);
+  replaceIfGiven(scene.shadowResolution, given.shadowResolution);
+  replaceIfGiven(scene.shadowKernel, given.shadowKernel);
 }
 }

@@ -53,7 +53,9 @@ struct Scene
   std::optional<ColorSpace> colorSpace;               // none given: linear
   std::optional<AntiAliasing> antiAliasing;           // none given: fxaa
   std::optional<std::vector<LightParameters>> lights; // none given: imported scenes' own, else the default rig
-  bool shadowsForAll = false;                         // --shadows: every directional and spot light casts them
+  bool shadowsForAll = false;                         // --shadows: every light casts them
+  std::optional<int> shadowResolution;                // a directional or spot map's side (ShadowSettings)
+  std::optional<int> shadowKernel;                    // the filter's side: 1, 3, 5 or 7
   std::vector<ObjectSpec> objects;
   std::vector<ScatterSpec> scatters;
 };

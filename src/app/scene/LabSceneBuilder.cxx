@@ -360,7 +360,7 @@ BuiltScene buildScene(
                                        : defaultLightRig();
   for (LightParameters& spec : built.specs)
   {
-    spec.shadows = spec.shadows || (scene.shadowsForAll && !spec.isPoint()); // VTK's maps: directional and spot
+    spec.shadows = spec.shadows || scene.shadowsForAll;
   }
   for (const LightParameters& spec : built.specs)
   {
@@ -374,7 +374,10 @@ BuiltScene buildScene(
   applyLabShading(renderer, built.model);
   built.shadows =
     std::any_of(built.specs.begin(), built.specs.end(), [](const LightParameters& l) { return l.shadows; });
-  setShadows(renderer, built.shadows);
+  ShadowSettings shadowMaps;
+  shadowMaps.resolution = scene.shadowResolution.value_or(shadowMaps.resolution);
+  shadowMaps.kernel = scene.shadowKernel.value_or(shadowMaps.kernel);
+  setShadowSettings(renderer, shadowMaps);
   built.colorSpace = scene.colorSpace.value_or(ColorSpace::Linear);
   setLabLook(renderer, { built.model, maps, built.colorSpace });
   for (vtkActor* markerActor : built.markers)

@@ -91,14 +91,6 @@ void LabViewer::setColorSpace(ColorSpace space)
 void LabViewer::setShadows(bool on)
 {
   this->Scene.shadows = on;
-  for (size_t i = 0; i < this->Scene.lights.size(); ++i)
-  {
-    // Lights that cast none when the scene turns shadows on: all but point lights do here.
-    if (!this->Scene.specs[i].isPoint())
-    {
-      this->Scene.lights[i]->SetShadowAttenuation(on ? 1.0 : 0.0);
-    }
-  }
   lablight::setShadows(this->Renderer, on);
   this->refresh();
 }

@@ -5,6 +5,7 @@
 #include <vtkCamera.h>
 #include <vtkLightCollection.h>
 #include <vtkMatrix4x4.h>
+#include <vtkNew.h>
 #include <vtkRenderer.h>
 
 #include <atomic>
@@ -54,16 +55,49 @@ int plainLightsOn(vtkLightCollection* lights)
 }
 }
 
-LightRig eyeSpaceLights(vtkRenderer* renderer)
+std::vector<int> LightRig::shadowMapsOf() const
+{
+  std::vector<int> maps;
+  for (const auto* lights : { &this->directional, &this->point, &this->spot })
+  {
+    for (size_t i = 0; i < lights->size(); ++i)
+    {
+      if (lights != &this->point || int(i) < this->unrolledPointLights())
+      {
+        maps.push_back((*lights)[i].shadowMap);
+      }
+    }
+  }
+  return maps;
+}
+
+namespace
+{
+// The renderer's lights seen through `view` (world to the space they are wanted in).
+LightRig lightsThrough(vtkRenderer* renderer, vtkMatrix4x4* view)
 {
   static std::atomic<bool> tooManyDirectional{ false };
   static std::atomic<bool> tooManyPoint{ false };
   static std::atomic<bool> tooManySpot{ false };
+  static std::atomic<bool> tooManyShadowed{ false };
 
   LightRig rig;
-  // Headlights and camera lights were moved to follow the camera before the props render,
-  // so every light's transformed position is in world space here.
-  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  // Each light kept gets the next shadow map if it casts shadows.
+  const auto shadowed = [&rig](vtkLight* light, LightParameters& kept)
+  {
+    auto* lab = vtkLabLight::SafeDownCast(light);
+    kept.shadows = lab && lab->GetShadows();
+    if (kept.shadows && rig.shadowMaps == maxShadowedLights)
+    {
+      warnOnce(tooManyShadowed,
+        "lab shading: more lights with shadows than " + std::to_string(maxShadowedLights) +
+          "; only the first ones cast them");
+    }
+    else if (kept.shadows)
+    {
+      kept.shadowMap = rig.shadowMaps++;
+    }
+  };
   vtkLightCollection* lights = renderer->GetLights();
   const int plain = plainLightsOn(lights);
   vtkCollectionSimpleIterator it;
@@ -92,6 +126,7 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
       const double direction[3] = { focal[0] - position[0], focal[1] - position[1], focal[2] - position[2] };
       rig.directional.push_back(
         directionalLight(transformed(view, direction, 0.0), colourOf(light), ambient, specular));
+      shadowed(light, rig.directional.back());
       rig.directionalSlots.push_back(slot);
     }
     else
@@ -118,9 +153,24 @@ LightRig eyeSpaceLights(vtkRenderer* renderer)
           light->GetConeAngle(), eye.attenuation, eye.colour, ambient, specular);
         rig.spotSlots.push_back(slot);
       }
+      shadowed(light, eye);
       lights.push_back(eye);
     }
   }
   return rig;
+}
+}
+
+LightRig eyeSpaceLights(vtkRenderer* renderer)
+{
+  // Headlights and camera lights were moved to follow the camera before the props render,
+  // so every light's transformed position is in world space here.
+  return lightsThrough(renderer, renderer->GetActiveCamera()->GetModelViewTransformMatrix());
+}
+
+LightRig worldSpaceLights(vtkRenderer* renderer)
+{
+  vtkNew<vtkMatrix4x4> identity;
+  return lightsThrough(renderer, identity);
 }
 }

@@ -22,22 +22,32 @@ struct LightRig
   std::vector<int> directionalSlots;
   std::vector<int> spotSlots;
 
+  int shadowMaps = 0; // the lights with a shadow map (LightParameters::shadowMap numbers them)
+
   bool empty() const { return directional.empty() && point.empty() && spot.empty(); }
   /// The point lights the shader takes as uniforms, or -1 where it reads them from textures.
   int unrolledPointLights() const { return int(point.size()) <= maxUnrolledPointLights ? int(point.size()) : -1; }
-  /// What the shader's code depends on: the unrolled point lights and the other lights' slots.
+  /// What the shader's code depends on: the unrolled point lights, the other lights' slots
+  /// and which lights have which shadow map.
   bool sameShaderAs(const LightRig& other) const
   {
     return unrolledPointLights() == other.unrolledPointLights() && directionalSlots == other.directionalSlots &&
-      spotSlots == other.spotSlots;
+      spotSlots == other.spotSlots && shadowMaps == other.shadowMaps && shadowMapsOf() == other.shadowMapsOf();
   }
+  /// Each light's shadow map (-1 none), directional, unrolled point and spot lights in turn.
+  std::vector<int> shadowMapsOf() const;
 };
 
 /// The renderer's switched-on lights for its active camera, the first maxDirectionalLights,
 /// maxPointLights and maxSpotLights of each kind; more give one warning per process.
 /// A plain vtkLight's ambient strength is the lab's divided among the plain vtkLights that
 /// are on, so that a vtkLightKit's five lights give the ambient of one.
+/// Lights that cast shadows (vtkLabLight::Shadows) get a shadow map each in this order, up
+/// to maxShadowedLights (more cast none, with one warning per process).
 LightRig eyeSpaceLights(vtkRenderer* renderer);
+
+/// The same lights in world space, for the shadow maps.
+LightRig worldSpaceLights(vtkRenderer* renderer);
 }
 
 #endif

@@ -82,7 +82,24 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
     define("LAB_INDEX_ROW", std::to_string(indexRow)) + define("LAB_SPOT_LIGHTS", std::to_string(rig.spot.size())) +
     define("LAB_PHONG", settings.model == ShadingModel::Phong ? "1" : "0") +
     define("LAB_SRGB", settings.colorSpace == ColorSpace::SRGB ? "1" : "0") +
-    define("LAB_DECLARE_UNIFORMS", settings.declareUniforms ? "1" : "0");
+    define("LAB_DECLARE_UNIFORMS", settings.declareUniforms ? "1" : "0") +
+    define("LAB_SHADOWS", std::to_string(rig.shadowMaps)) +
+    define("LAB_MAX_SHADOWS", std::to_string(maxShadowedLights)) +
+    define("LAB_MAX_SHADOW_TILES", std::to_string(maxShadowTiles));
+  // Each light's shadow map, -1 none: constants, so that a light without one costs nothing.
+  const auto shadowMaps = [](const char* name, const char* size, const std::vector<LightParameters>& lights, int count)
+  {
+    std::string values;
+    for (int i = 0; i < count; ++i)
+    {
+      values += (i ? ", " : "") + std::to_string(i < int(lights.size()) ? lights[i].shadowMap : -1);
+    }
+    return std::string("const int ") + name + "[" + size + "] = int[" + size + "](" + values + ");\n";
+  };
+  code += shadowMaps("labDirShadow", "LAB_MAX_DIR_LIGHTS", rig.directional, maxDirectionalLights) +
+    shadowMaps("labPointShadow", "LAB_MAX_UNROLLED_POINT_LIGHTS",
+      rig.unrolledPointLights() < 0 ? std::vector<LightParameters>{} : rig.point, maxUnrolledPointLights) +
+    shadowMaps("labSpotShadow", "LAB_MAX_SPOT_LIGHTS", rig.spot, maxSpotLights);
   const LabMaps& maps = settings.maps;
   for (const auto& [name, sampler] :
     { std::pair{ "LAB_DIFFUSE_MAP", &maps.diffuse }, std::pair{ "LAB_SPECULAR_MAP", &maps.specular },
@@ -130,6 +147,7 @@ std::vector<Replacement> gridSamplerDeclarations()
   {
     replacements.emplace_back(std::string("uniform int ") + name + ";", std::string("uniform sampler2D ") + name + ";");
   }
+  replacements.emplace_back("uniform int labShadowAtlas;", "uniform sampler2DShadow labShadowAtlas;");
   return replacements;
 }
 
@@ -156,6 +174,16 @@ bool replaceInShader(std::string& source, const std::vector<Replacement>& replac
     lab = vtkShaderProgram::Substitute(source, r.first, r.second, false) && colour ? true : lab;
   }
   return lab;
+}
+
+ShadowUniforms paddedShadowUniforms(ShadowUniforms shadows)
+{
+  shadows.matrices.resize(16 * maxShadowTiles);
+  shadows.tiles.resize(4 * maxShadowTiles);
+  shadows.axes.resize(3 * maxShadowTiles);
+  shadows.maps.resize(4 * maxShadowedLights);
+  shadows.positions.resize(3 * maxShadowedLights);
+  return shadows;
 }
 
 LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig, const GridUniforms& grid)

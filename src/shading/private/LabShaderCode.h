@@ -11,6 +11,7 @@
 #include "LabLightRig.h"
 #include "LabShadingModel.h"
 #include "vtkLabLightGrid.h"
+#include "vtkLabShadowMaps.h"
 
 #include <array>
 #include <string>
@@ -92,6 +93,9 @@ struct LabUniformValues
 };
 LabUniformValues labUniformValues(vtkActor* actor, const LightRig& rig, const GridUniforms& grid);
 
+/// The shadow maps' uniforms padded to the shader's array sizes.
+ShadowUniforms paddedShadowUniforms(ShadowUniforms shadows);
+
 /// Sets them on a vtkShaderProgram or as vtkUniforms (the same calls on both).
 template <class Target>
 void setLabUniforms(Target* target, const LabUniformValues& v)
@@ -135,6 +139,23 @@ void setLabUniforms(Target* target, const LabUniformValues& v)
   target->SetUniform2f("labTileScale", scale.data());
   target->SetUniform3f("labTileCount", count.data());
   target->SetUniform2f("labSlicing", slicing.data());
+}
+
+/// Sets the shadow maps' uniforms (paddedShadowUniforms) the same way.
+template <class Target>
+void setShadowUniforms(Target* target, const ShadowUniforms& s)
+{
+  target->SetUniformi("labShadowAtlas", s.atlas);
+  target->SetUniformMatrix4x4v("labShadowMatrix", maxShadowTiles, const_cast<float*>(s.matrices.data()));
+  target->SetUniform4fv("labShadowTile", maxShadowTiles, reinterpret_cast<const float(*)[4]>(s.tiles.data()));
+  target->SetUniform3fv("labShadowAxis", maxShadowTiles, reinterpret_cast<const float(*)[3]>(s.axes.data()));
+  target->SetUniform4fv("labShadowMap", maxShadowedLights, reinterpret_cast<const float(*)[4]>(s.maps.data()));
+  target->SetUniform3fv("labShadowPosition", maxShadowedLights, reinterpret_cast<const float(*)[3]>(s.positions.data()));
+  std::array<float, 9> eyeToWorld = s.eyeToWorld;
+  target->SetUniformMatrix3x3("labEyeToWorld", eyeToWorld.data());
+  std::array<float, 2> texel = s.texel;
+  target->SetUniform2f("labShadowTexel", texel.data());
+  target->SetUniformi("labShadowRadius", s.radius);
 }
 }
 

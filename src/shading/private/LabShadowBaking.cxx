@@ -5,6 +5,8 @@
 #include <vtkProp.h>
 #include <vtkShadowMapBakerPass.h>
 
+#include "vtkLabShadowMaps.h"
+
 namespace lablight
 {
 bool bakingShadowMap(vtkProp* prop)
@@ -14,7 +16,8 @@ bool bakingShadowMap(vtkProp* prop)
   const int passes = info ? info->Length(vtkOpenGLRenderPass::RenderPasses()) : 0;
   for (int i = 0; i < passes; ++i)
   {
-    if (vtkShadowMapBakerPass::SafeDownCast(info->Get(vtkOpenGLRenderPass::RenderPasses(), i)))
+    vtkObjectBase* pass = info->Get(vtkOpenGLRenderPass::RenderPasses(), i);
+    if (vtkShadowMapBakerPass::SafeDownCast(pass) || vtkLabShadowMaps::SafeDownCast(pass))
     {
       return true;
     }

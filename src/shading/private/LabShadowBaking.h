@@ -1,5 +1,5 @@
-// Whether a prop is being drawn into a shadow map (vtkShadowMapBakerPass, from a light's
-// camera), where what depends on the scene's camera need not follow.
+// Whether a prop is being drawn into a shadow map (vtkLabShadowMaps or VTK's
+// vtkShadowMapBakerPass, from a light's camera), where what depends on the scene's camera need not follow.
 #ifndef LabShadowBaking_h
 #define LabShadowBaking_h
 

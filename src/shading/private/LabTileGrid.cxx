@@ -305,7 +305,7 @@ std::vector<float> pointLightTexels(const std::vector<LightParameters>& points)
     const Vec3& c = light.colour;
     const Attenuation& k = light.attenuation;
     texels.insert(texels.end(),
-      { float(p[0]), float(p[1]), float(p[2]), 0.0f, float(c[0]), float(c[1]), float(c[2]), float(light.ambient),
+      { float(p[0]), float(p[1]), float(p[2]), float(light.shadowMap), float(c[0]), float(c[1]), float(c[2]), float(light.ambient),
         float(k.constant), float(k.linear), float(k.quadratic), float(light.specular) });
   }
   return texels;

@@ -25,7 +25,7 @@ constexpr int tileSize = 16;                // pixels a side, unless the lists w
 constexpr int depthSlices = 16;             // per tile, between the near and far planes
 constexpr int indexRow = 1024;              // the index texture's width
 constexpr int maxIndices = indexRow * 8192; // 8192 rows: within what Mesa and GPUs allow
-constexpr int texelsPerLight = 3;           // position; colour and ambient; Kc, Kl, Kq and specular
+constexpr int texelsPerLight = 3;           // position, shadow map; colour, ambient; Kc, Kl, Kq, specular
 
 struct TileGrid
 {

@@ -87,7 +87,7 @@ lablight::GridUniforms vtkLabLightGrid::Prepare(
   {
     lights.insert(lights.end(),
       { l.position[0], l.position[1], l.position[2], l.colour[0], l.colour[1], l.colour[2], l.ambient, l.specular,
-        l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic });
+        l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic, double(l.shadowMap) });
   }
   const lablight::CullingMode mode = lablight::cullingModeFromEnvironment();
   const bool changed = lights != this->Lights || projection != this->Projection || width != this->Width ||
