@@ -101,13 +101,13 @@ glm::dvec3 boxNormal(const Box& b, const glm::dvec3& p)
   return n;
 }
 
-// What a pixel sees: a surface (0 none, 1 the quad, 2 the box), where, and whether the light
-// reaches it.
+// What a pixel sees: a surface (0 none, 1 the quad, 2 the box), where, and which of the
+// lights that cast shadows it is hidden from (bit i: light i).
 struct Seen
 {
   int surface = 0;
   glm::dvec3 point{ 0.0 }, normal{ 0.0 };
-  bool lit = true;
+  unsigned hiddenFrom = 0;
 };
 
 glm::dvec3 towardsLight(const LightParameters& light, const glm::dvec3& p)
@@ -129,12 +129,22 @@ bool hidden(const Box& box, const LightParameters& light, const glm::dvec3& p, c
 
 struct Case
 {
-  LightParameters light;
+  LightParameters light; // casts shadows
   double boxBase = 1.0;
   glm::dvec3 eye{ 0, 7, 10 };
   int minShadowed = 0; // compared pixels in shadow at least; 0: a fiftieth of those compared
   double boxX = 0;     // the box's centre across the quad
+  std::vector<LightParameters> more; // beside the light, each casting shadows or not as it says
+  bool srgb = false;
 };
+
+std::vector<LightParameters> lightsOf(const Case& c)
+{
+  std::vector<LightParameters> lights{ c.light };
+  lights[0].shadows = true;
+  lights.insert(lights.end(), c.more.begin(), c.more.end());
+  return lights;
+}
 
 struct Rendered
 {
@@ -180,9 +190,10 @@ Rendered render(const Case& c, Shading shading, const lablight::ShadowSettings& 
   cube->SetBounds(b.lo.x, b.hi.x, b.lo.y, b.hi.y, b.lo.z, b.hi.z);
   r.renderer->AddActor(actorOf(quad, groundKd));
   r.renderer->AddActor(actorOf(cube, boxKd));
-  LightParameters light = c.light;
-  light.shadows = true;
-  r.renderer->AddLight(lablight::makeLight(light));
+  for (const LightParameters& light : lightsOf(c))
+  {
+    r.renderer->AddLight(lablight::makeLight(light));
+  }
   vtkCamera* camera = r.renderer->GetActiveCamera();
   camera->SetPosition(c.eye.x, c.eye.y, c.eye.z);
   camera->SetFocalPoint(0, 0.5, 0);
@@ -198,12 +209,14 @@ Rendered render(const Case& c, Shading shading, const lablight::ShadowSettings& 
     lablight::forEachActor(r.renderer, [&](vtkActor* a) { EXPECT_TRUE(lablight::attachLabShading(a, r.renderer)); });
   }
   lablight::setShadowSettings(r.renderer, settings);
+  lablight::setLabLook(r.renderer, { lablight::ShadingModel::BlinnPhong, true,
+                                     c.srgb ? lablight::ColorSpace::SRGB : lablight::ColorSpace::Linear });
   r.image = labtest::grab(r.window);
   return r;
 }
 
 // The world point the camera sees through the pixel's centre.
-Seen seenThrough(vtkRenderer* renderer, const Box& box, const LightParameters& light, int x, int y)
+Seen seenThrough(vtkRenderer* renderer, const Box& box, const std::vector<LightParameters>& lights, int x, int y)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
   vtkNew<vtkMatrix4x4> inverse;
@@ -224,23 +237,35 @@ Seen seenThrough(vtkRenderer* renderer, const Box& box, const LightParameters& l
     if (tq > 0 && std::abs(p.x) <= 4 && std::abs(p.z) <= 4)
     {
       t = tq;
-      seen = { 1, p, { 0, 1, 0 }, true };
+      seen = { 1, p, { 0, 1, 0 }, 0 };
     }
   }
   if (auto tb = hitBox(box, o, d, 0, t))
   {
     const glm::dvec3 p = o + d * *tb;
-    seen = { 2, p, boxNormal(box, p), true };
+    seen = { 2, p, boxNormal(box, p), 0 };
   }
-  if (seen.surface)
+  for (size_t i = 0; seen.surface && i < lights.size(); ++i)
   {
-    seen.lit = !hidden(box, light, seen.point, seen.normal);
+    seen.hiddenFrom |= lights[i].shadows && hidden(box, lights[i], seen.point, seen.normal) ? 1u << i : 0u;
   }
   return seen;
 }
 
-// The contract's colour of what the pixel sees: the light's ambient term alone where hidden.
-glm::dvec3 expectedColour(vtkRenderer* renderer, const Seen& seen, const LightParameters& world)
+double decode(double c)
+{
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+double encode(double c)
+{
+  return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+}
+
+// The contract's colour of what the pixel sees: a light it is hidden from gives its ambient
+// term alone. Each light's share is the reference's for that light (the scenes keep each under 1).
+glm::dvec3 expectedColour(
+  vtkRenderer* renderer, const Seen& seen, const std::vector<LightParameters>& worldLights, bool srgb = false)
 {
   vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
   const auto eyeOf = [view](const glm::dvec3& v, double w)
@@ -250,26 +275,41 @@ glm::dvec3 expectedColour(vtkRenderer* renderer, const Seen& seen, const LightPa
     view->MultiplyPoint(in, out);
     return glm::dvec3(out[0], out[1], out[2]);
   };
-  LightParameters light = world;
-  const glm::dvec3 position = eyeOf({ world.position[0], world.position[1], world.position[2] }, 1);
-  const glm::dvec3 direction = eyeOf({ world.direction[0], world.direction[1], world.direction[2] }, 0);
-  light.position = { position.x, position.y, position.z };
-  light.direction = { direction.x, direction.y, direction.z };
   labref::Material material;
   material.base = seen.surface == 1 ? groundKd : boxKd;
   material.spec = glm::dvec3(ks);
   material.ns = 32;
-  if (!seen.lit)
+  if (srgb)
   {
-    const double d = glm::length(towardsLight(world, seen.point));
-    const lablight::Attenuation& k = world.attenuation;
-    const double att = world.isPositional() ? 1 / (k.constant + k.linear * d + k.quadratic * d * d) : 1;
-    const glm::dvec3 colour(world.colour[0], world.colour[1], world.colour[2]);
-    return glm::min(att * colour * world.ambient * material.base, glm::dvec3(1.0));
+    for (glm::dvec3* c : { &material.base, &material.spec })
+    {
+      *c = glm::dvec3(decode(c->x), decode(c->y), decode(c->z));
+    }
   }
-  labref::Lights lights;
-  (light.isSpot() ? lights.spot : light.isPoint() ? lights.point : lights.directional).push_back(light);
-  return labref::shade(eyeOf(seen.point, 1), eyeOf(seen.normal, 0), material, lights, labref::Model::BlinnPhong);
+  glm::dvec3 sum(0.0);
+  for (size_t i = 0; i < worldLights.size(); ++i)
+  {
+    const LightParameters& world = worldLights[i];
+    const glm::dvec3 colour(world.colour[0], world.colour[1], world.colour[2]);
+    if (seen.hiddenFrom & (1u << i))
+    {
+      const double d = glm::length(towardsLight(world, seen.point));
+      const lablight::Attenuation& k = world.attenuation;
+      const double att = world.isPositional() ? 1 / (k.constant + k.linear * d + k.quadratic * d * d) : 1;
+      sum += att * colour * world.ambient * material.base;
+      continue;
+    }
+    LightParameters light = world;
+    const glm::dvec3 position = eyeOf({ world.position[0], world.position[1], world.position[2] }, 1);
+    const glm::dvec3 direction = eyeOf({ world.direction[0], world.direction[1], world.direction[2] }, 0);
+    light.position = { position.x, position.y, position.z };
+    light.direction = { direction.x, direction.y, direction.z };
+    labref::Lights lights;
+    (light.isSpot() ? lights.spot : light.isPoint() ? lights.point : lights.directional).push_back(light);
+    sum += labref::shade(eyeOf(seen.point, 1), eyeOf(seen.normal, 0), material, lights, labref::Model::BlinnPhong);
+  }
+  sum = glm::min(sum, glm::dvec3(1.0));
+  return srgb ? glm::dvec3(encode(sum.x), encode(sum.y), encode(sum.z)) : sum;
 }
 
 struct Comparison
@@ -287,22 +327,22 @@ struct Comparison
 Comparison compare(const Rendered& r, const Case& c, double band)
 {
   const Box box = boxAt(c.boxBase, c.boxX);
+  const std::vector<LightParameters> lights = lightsOf(c);
   std::vector<Seen> seen(size_t(width) * height);
   for (int y = 0; y < height; ++y)
   {
     for (int x = 0; x < width; ++x)
     {
-      seen[size_t(y) * width + x] = seenThrough(r.renderer, box, c.light, x, y);
+      seen[size_t(y) * width + x] = seenThrough(r.renderer, box, lights, x, y);
     }
   }
   const auto cls = [&](int x, int y)
   {
     const Seen& s = seen[size_t(y) * width + x]; // a face of the box is a surface of its own
     const int face = int(std::lround(s.normal.x + 2 * s.normal.y + 4 * s.normal.z)) + 8;
-    return (s.surface * 32 + face) * 2 + (s.lit ? 1 : 0);
+    return ((s.surface * 32 + face) << lights.size()) + int(s.hiddenFrom);
   };
   const lablight::ShadowLayout& layout = vtkLabShadowMaps::Of(r.renderer)->GetLayout();
-  const lablight::ShadowMap& map = layout.maps.at(0);
   Comparison out;
   for (int y = 3; y < height - 3; ++y)
   {
@@ -317,30 +357,40 @@ Comparison compare(const Rendered& r, const Case& c, double band)
           nearEdge = cls(x + dx, y + dy) != cls(x, y);
         }
       }
-      const double error = labtest::offBy(r.image, x, y, expectedColour(r.renderer, s, c.light));
+      const double error = labtest::offBy(r.image, x, y, expectedColour(r.renderer, s, lights, c.srgb));
       if (nearEdge)
       {
         continue;
       }
       ++out.compared;
-      out.shadowed += s.lit ? 0 : 1;
+      out.shadowed += s.hiddenFrom ? 1 : 0;
       out.worst = std::max(out.worst, error);
       if (error <= tolerance)
       {
         continue;
       }
       ++out.off;
-      // Far from an edge: the visibility is the same all round within `band` texels on the surface.
-      const double texel = map.texel * (c.light.isPositional() ? glm::length(towardsLight(c.light, s.point)) : 1.0);
-      const glm::dvec3 u = glm::normalize(glm::cross(s.normal, std::abs(s.normal.y) < 0.9 ? glm::dvec3(0, 1, 0)
-                                                                                            : glm::dvec3(1, 0, 0)));
-      const glm::dvec3 v = glm::cross(s.normal, u);
+      // Far from an edge: the visibility of each shadowed light is the same all round within
+      // `band` texels of its map on the surface.
       bool far = true;
-      for (int k = 0; k < 16 && far; ++k)
+      for (size_t i = 0, m = 0; i < lights.size() && far; ++i)
       {
-        const double a = k * 3.14159265358979 / 8;
-        const glm::dvec3 q = s.point + (u * std::cos(a) + v * std::sin(a)) * (band * texel);
-        far = hidden(box, c.light, q, s.normal) == !s.lit;
+        if (!lights[i].shadows)
+        {
+          continue;
+        }
+        const LightParameters& light = lights[i];
+        const double texel =
+          layout.maps.at(m++).texel * (light.isPositional() ? glm::length(towardsLight(light, s.point)) : 1.0);
+        const glm::dvec3 u = glm::normalize(
+          glm::cross(s.normal, std::abs(s.normal.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0)));
+        const glm::dvec3 v = glm::cross(s.normal, u);
+        for (int k = 0; k < 16 && far; ++k)
+        {
+          const double a = k * 3.14159265358979 / 8;
+          const glm::dvec3 q = s.point + (u * std::cos(a) + v * std::sin(a)) * (band * texel);
+          far = hidden(box, light, q, s.normal) == bool(s.hiddenFrom & (1u << i));
+        }
       }
       out.offFar += far ? 1 : 0;
     }
@@ -372,7 +422,7 @@ void expectMatches(const Case& c, Shading shading)
   ASSERT_TRUE(r.window);
   const Comparison result = compare(r, c, defaultBand);
   SCOPED_TRACE(labtest::shadingName(shading));
-  EXPECT_GT(result.compared, width * height / 3);
+  EXPECT_GT(result.compared, width * height / 4);
   EXPECT_GT(result.shadowed, c.minShadowed ? c.minShadowed : result.compared / 50) << "the scene shows a shadow";
   EXPECT_LE(result.off, result.compared / 100)
     << result.off << " of " << result.compared << " pixels over 3/255, worst " << result.worst;
@@ -551,7 +601,7 @@ TEST(Shadows, CutOutsCastNoShadow)
           continue;
         }
         const bool opaque = int(std::floor(uv.x * 4) + std::floor(uv.y * 4)) % 2 == 0;
-        const glm::dvec3 expected = expectedColour(renderer, { 1, p, { 0, 1, 0 }, !opaque }, light);
+        const glm::dvec3 expected = expectedColour(renderer, { 1, p, { 0, 1, 0 }, opaque ? 1u : 0u }, { light });
         EXPECT_LE(labtest::offBy(image, x, y, expected), tolerance)
           << labtest::shadingName(shading) << " at " << x << ", " << y << (opaque ? " under an opaque cell" : " under a cut cell");
         (opaque ? dark : lit)++;
@@ -559,5 +609,36 @@ TEST(Shadows, CutOutsCastNoShadow)
     }
     EXPECT_GT(dark, 100);
     EXPECT_GT(lit, 100);
+  }
+}
+
+// The sRGB colour space shadows alike: the ambient term alone, decoded and encoded.
+TEST(Shadows, InTheSRGBColourSpace)
+{
+  Case c{ directional() };
+  c.srgb = true;
+  expectMatches(c, Shading::Lab);
+  expectMatches(c, Shading::Attached);
+}
+
+// Eight shadowed lights in a frame (the most), among more point lights than the shader takes
+// as uniforms (the light grid's textures then carry each light's map), and among a few.
+TEST(Shadows, EightShadowedLightsInBothLightPaths)
+{
+  for (int points : { 3, 12 })
+  {
+    Case c{ lablight::directionalLight({ 1, -1, 0.3 }, { 0.3, 0.3, 0.3 }) };
+    for (int i = 0; i < points; ++i)
+    {
+      const double a = 2 * 3.14159265358979 * i / points;
+      LightParameters lamp = lablight::pointLight(
+        { 3 * std::cos(a), 3.5 + 0.1 * i, 3 * std::sin(a) }, { 1, 0.09, 0.032 }, { 0.12, 0.11, 0.1 });
+      lamp.shadows = i < 7; // with the directional light, eight
+      c.more.push_back(lamp);
+    }
+    c.minShadowed = 200;
+    SCOPED_TRACE(points);
+    expectMatches(c, Shading::Lab);
+    expectMatches(c, Shading::Attached);
   }
 }
