@@ -11,6 +11,12 @@ lablight_add_test_program(test_obj_render test_obj_render.cxx)
 target_link_libraries(test_obj_render PRIVATE LabImportSummary)
 lablight_add_backend_test(test_obj_render)
 
+# MTL's Ks and illum as their authors meant them, against the CPU reference.
+lablight_add_test_program(test_mtl_meanings test_mtl_meanings.cxx)
+target_link_libraries(test_mtl_meanings PRIVATE LabImportSummary LabFeatureScene)
+target_include_directories(test_mtl_meanings PRIVATE ${PROJECT_SOURCE_DIR}/tests/shading)
+lablight_add_backend_test(test_mtl_meanings)
+
 # The parser itself (its private headers), cut into chosen pieces.
 lablight_add_test_program(test_obj_pieces test_obj_pieces.cxx)
 target_include_directories(test_obj_pieces PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)

@@ -83,9 +83,9 @@ TEST_F(ObjImporter, MtlValuesGoOntoTheProperty)
   EXPECT_DOUBLE_EQ(shiny->GetSpecularPower(), 100); // with an exponent, and not divided by 4
   EXPECT_DOUBLE_EQ(shiny->GetOpacity(), 0.5);
   EXPECT_NEAR(shiny->GetEmissiveFactor()[0], 0.1, 1e-6);
-  // No Ks and no Ns: the lab's defaults, (1, 1, 1) and 32.
+  // No Ks is 0 (as tinyobjloader, assimp and OSPRay read it), no Ns the lab's 32.
   vtkProperty* plain = labtest::propertyOf(importer, 1);
-  EXPECT_EQ(colour(plain->GetSpecularColor()), (std::array<double, 3>{ 1, 1, 1 }));
+  EXPECT_EQ(colour(plain->GetSpecularColor()), (std::array<double, 3>{ 0, 0, 0 }));
   EXPECT_DOUBLE_EQ(plain->GetSpecularPower(), 32);
   // The unknown key is only a detail.
   EXPECT_TRUE(importer->GetWarnings().empty()) << labtest::joined(importer->GetWarnings());

@@ -84,7 +84,11 @@ vtkSmartPointer<vtkActor> ActorMaker::make(vtkPolyData* mesh, const Material& ma
   property->SetMaterialName(values.name.c_str());
   property->SetDiffuseColor(values.diffuse[0], values.diffuse[1], values.diffuse[2]);
   property->SetSpecularColor(values.specular[0], values.specular[1], values.specular[2]);
-  property->SetSpecular(1.0); // VTK's default 0 would scale Ks away
+  property->SetSpecular(values.illum == illumNoSpecular ? 0.0 : 1.0); // VTK's default 0 would scale Ks away
+  if (values.illum == illumUnlit)
+  {
+    property->LightingOff(); // VTK's unlit colour: Kd x diffuse map, in any colour space
+  }
   setLabValues(property, values);
   property->SetOpacity(values.dissolve);
   if (values.dissolve >= 1)

@@ -18,13 +18,14 @@ const std::set<std::string> knownKeys = { "newmtl", "Ka", "Kd", "Ks", "Ke", "Kt"
   "map_Ka", "map_Kd", "map_Ks", "map_Ns", "map_d", "map_Ke", "map_Bump", "map_bump", "bump", "norm", "disp", "refl",
   "Pr", "Pm", "Ps", "Pc", "Pcr", "aniso", "anisor", "map_Pr", "map_Pm", "map_Ps" };
 
-/// Which materials gave Kd, Ks and Ns (tinyobjloader fills absent values with 0.6 or 0),
-/// and a detail for every key it skips.
+/// Which materials gave Kd, Ks, Ns and illum (tinyobjloader fills absent values with 0.6 or
+/// 0), and a detail for every key it skips.
 struct Given
 {
   std::set<std::string> kd;
   std::set<std::string> ks;
   std::set<std::string> ns;
+  std::set<std::string> illum;
 };
 
 std::string trimmed(const std::string& text)
@@ -62,6 +63,10 @@ Given scanKeys(const std::string& text, Diagnostics& diagnostics)
     else if (key == "Ns")
     {
       given.ns.insert(material);
+    }
+    else if (key == "illum")
+    {
+      given.illum.insert(material);
     }
     else if (knownKeys.count(key) == 0)
     {
@@ -114,6 +119,7 @@ Material defaultMaterial(const std::string& name)
   std::fill(material.values.specular, material.values.specular + 3, 1.0f);
   material.values.shininess = defaultShininess;
   material.values.dissolve = 1;
+  material.values.illum = illumLit;
   return material;
 }
 
@@ -153,11 +159,15 @@ bool readMtl(const fs::path& file, std::map<std::string, Material>& materials, D
     }
     if (given.ks.count(values.name) == 0)
     {
-      std::fill(values.specular, values.specular + 3, 1.0f);
+      std::fill(values.specular, values.specular + 3, 0.0f); // as tinyobjloader, assimp and OSPRay read it
     }
     if (given.ns.count(values.name) == 0)
     {
       values.shininess = defaultShininess;
+    }
+    if (given.illum.count(values.name) == 0)
+    {
+      values.illum = illumLit; // tinyobjloader's 0 would be unlit
     }
     materials[values.name] = { values, file.parent_path() };
   }
