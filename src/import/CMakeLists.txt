@@ -14,6 +14,7 @@ vtk_module_add_module(LabLight::Import
     private/LabObjMesh.cxx
     private/LabObjParse.cxx
     private/LabObjPiece.cxx
+    private/LabOpenBeneath.cxx
     private/LabTriangulate.cxx
   HEADERS vtkLabOBJImporter.h
   NOWRAP_HEADERS LabImageFile.h LabObjPart.h)

@@ -8,13 +8,16 @@
 #include <png.h>
 #include <stb_image.h>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace lablight
@@ -27,10 +30,27 @@ struct FileCloser
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-// Opens the file, giving its size, or sets the problem.
-File openImage(const std::string& path, std::int64_t& size, DecodedImage& result)
+// A stream of its own over an open file, from its start (a copy of the descriptor shares
+// its offset).
+File streamFrom(int descriptor)
 {
-  File file(std::fopen(path.c_str(), "rb"));
+  const int copy = fcntl(descriptor, F_DUPFD_CLOEXEC, 0);
+  if (copy < 0)
+  {
+    return nullptr;
+  }
+  lseek(copy, 0, SEEK_SET); // what cannot seek is no regular file: checkImage refuses it
+  File file(fdopen(copy, "rb"));
+  if (!file)
+  {
+    close(copy);
+  }
+  return file;
+}
+
+// Checks the open file, giving its size, or sets the problem.
+File checkImage(File file, std::int64_t& size, DecodedImage& result)
+{
   struct stat info = {};
   if (!file || fstat(fileno(file.get()), &info) != 0)
   {
@@ -425,20 +445,30 @@ DecodedImage stbFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPix
 
 using Decoder = DecodedImage (*)(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels);
 
-DecodedImage decodeFile(const std::string& path, std::int64_t maxPixels, Decoder decoder)
+DecodedImage decodeFile(File opened, std::int64_t maxPixels, Decoder decoder)
 {
   DecodedImage result;
   std::int64_t fileSize = 0;
-  File file = openImage(path, fileSize, result);
+  File file = checkImage(std::move(opened), fileSize, result);
   return file ? decoder(file.get(), fileSize, maxPixels) : result;
+}
+
+File openPath(const std::string& path)
+{
+  return File(std::fopen(path.c_str(), "rb"));
 }
 }
 
 ImageFormat sniffImageFormat(const std::string& path)
 {
-  File file(std::fopen(path.c_str(), "rb"));
+  File file = openPath(path);
+  return file ? sniffImageFormat(fileno(file.get())) : ImageFormat::Unreadable;
+}
+
+ImageFormat sniffImageFormat(int descriptor)
+{
   unsigned char head[8] = {};
-  if (!file || std::fread(head, 1, sizeof head, file.get()) == 0)
+  if (pread(descriptor, head, sizeof head, 0) <= 0)
   {
     return ImageFormat::Unreadable;
   }
@@ -460,15 +490,31 @@ ImageFormat sniffImageFormat(const std::string& path)
 
 DecodedImage decodePng(const std::string& path, std::int64_t maxPixels)
 {
-  return decodeFile(path, maxPixels, pngFrom);
+  return decodeFile(openPath(path), maxPixels, pngFrom);
 }
 
 DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels)
 {
-  return decodeFile(path, maxPixels, jpegFrom);
+  return decodeFile(openPath(path), maxPixels, jpegFrom);
 }
+
 DecodedImage decodeOther(const std::string& path, std::int64_t maxPixels)
 {
-  return decodeFile(path, maxPixels, stbFrom);
+  return decodeFile(openPath(path), maxPixels, stbFrom);
+}
+
+DecodedImage decodePng(int descriptor, std::int64_t maxPixels)
+{
+  return decodeFile(streamFrom(descriptor), maxPixels, pngFrom);
+}
+
+DecodedImage decodeJpeg(int descriptor, std::int64_t maxPixels)
+{
+  return decodeFile(streamFrom(descriptor), maxPixels, jpegFrom);
+}
+
+DecodedImage decodeOther(int descriptor, std::int64_t maxPixels)
+{
+  return decodeFile(streamFrom(descriptor), maxPixels, stbFrom);
 }
 }

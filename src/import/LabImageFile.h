@@ -43,6 +43,13 @@ LABLIGHTIMPORT_EXPORT DecodedImage decodePng(const std::string& path, std::int64
 LABLIGHTIMPORT_EXPORT DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels);
 /// Decodes BMP, TGA, PNM, HDR (tone-mapped to 8 bits), GIF (its first frame) or PSD.
 LABLIGHTIMPORT_EXPORT DecodedImage decodeOther(const std::string& path, std::int64_t maxPixels);
+
+/// The same for a file already open, read from its start: what was checked (opened inside
+/// a texture root) is what is read. The descriptor stays open; its offset may move.
+LABLIGHTIMPORT_EXPORT ImageFormat sniffImageFormat(int descriptor);
+LABLIGHTIMPORT_EXPORT DecodedImage decodePng(int descriptor, std::int64_t maxPixels);
+LABLIGHTIMPORT_EXPORT DecodedImage decodeJpeg(int descriptor, std::int64_t maxPixels);
+LABLIGHTIMPORT_EXPORT DecodedImage decodeOther(int descriptor, std::int64_t maxPixels);
 }
 
 #endif

@@ -34,4 +34,10 @@ lablight_add_test_program(test_map_decoding test_map_decoding.cxx)
 target_link_libraries(test_map_decoding PRIVATE LabImportSummary LabHostileImages)
 add_test(NAME test_map_decoding COMMAND test_map_decoding)
 
+# The texture root opened in one step (openat2), its walk for older kernels (a private header).
+lablight_add_test_program(test_texture_root test_texture_root.cxx)
+target_include_directories(test_texture_root PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)
+target_link_libraries(test_texture_root PRIVATE LabImportSummary LabHostileImages)
+add_test(NAME test_texture_root COMMAND test_texture_root)
+
 lablight_sanitize_tests()

@@ -184,24 +184,30 @@ TEST_F(MapDecoding, TextureRootRefusesMapsOutsideItAfterDotsAndLinks)
   labtest::writeBytes(this->path("outside.png"), labtest::pngBytes(2, 2));
   fs::create_symlink(this->path("outside.png"), this->path("root/link.png"));
   fs::create_directories(this->path("root/sub"));
-  fs::create_symlink(this->path("root/in.png"), this->path("root/sub/inner.png")); // a link inside stays inside
-  const std::string file = this->model({ "in.png", "../outside.png", "link.png", "sub/../sub/inner.png" }, "root");
+  fs::create_symlink("../in.png", this->path("root/sub/inner.png")); // a relative link inside stays inside
+  // An absolute link is refused even where it points inside (openat2's RESOLVE_BENEATH).
+  fs::create_symlink(this->path("root/in.png"), this->path("root/sub/absolute.png"));
+  const std::string file =
+    this->model({ "in.png", "../outside.png", "link.png", "sub/../sub/inner.png", "sub/absolute.png" }, "root");
   auto anywhere = import(file);
   EXPECT_EQ(anywhere->GetWarnings(), std::vector<std::string>{}) << labtest::joined(anywhere->GetWarnings());
   const std::string root = this->path("root") + "/";
   auto confined = import(file, 0, root);
   const std::string outside = "is outside the texture root '" + root + "'";
   EXPECT_EQ(confined->GetWarnings(),
-    (std::vector<std::string>{ refused(1, "../outside.png", outside), refused(2, "link.png", outside) }));
+    (std::vector<std::string>{ refused(1, "../outside.png", outside), refused(2, "link.png", outside),
+      refused(4, "sub/absolute.png", outside) }));
   EXPECT_TRUE(hasMap(confined, 0));
   EXPECT_FALSE(hasMap(confined, 1));
   EXPECT_FALSE(hasMap(confined, 2));
   EXPECT_TRUE(hasMap(confined, 3));
+  EXPECT_FALSE(hasMap(confined, 4));
   // A root given through a link and with `..` is resolved too.
   fs::create_directory_symlink(this->path("root"), this->path("alias"));
   auto aliased = import(file, 0, this->path("alias/sub/.."));
-  EXPECT_EQ(aliased->GetWarnings().size(), 2u) << labtest::joined(aliased->GetWarnings());
+  EXPECT_EQ(aliased->GetWarnings().size(), 3u) << labtest::joined(aliased->GetWarnings());
   EXPECT_TRUE(hasMap(aliased, 0));
+  EXPECT_TRUE(hasMap(aliased, 3));
 }
 
 // Found by fuzz_texture: VTK's BMP reader dereferenced null on a header of 256x0 pixels at

@@ -1,5 +1,7 @@
 #include "LabMapCache.h"
 
+#include "LabOpenBeneath.h"
+
 #include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkImageReader2.h>
@@ -10,6 +12,11 @@
 #include <vtkTexture.h>
 #include <vtkTransform.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <sstream>
 
 namespace lablight::obj
@@ -76,18 +83,20 @@ DecodedImage readWithVtk(const std::string& file, std::int64_t maxPixels)
   return result;
 }
 
-DecodedImage readImage(const std::string& file, std::int64_t maxPixels)
+// The image of the open file, read from its descriptor: VTK's TIFF reader, which takes a
+// name, through the descriptor's own (/proc/self/fd), not the path again.
+DecodedImage readImage(int descriptor, std::int64_t maxPixels)
 {
-  switch (sniffImageFormat(file))
+  switch (sniffImageFormat(descriptor))
   {
     case ImageFormat::Png:
-      return decodePng(file, maxPixels);
+      return decodePng(descriptor, maxPixels);
     case ImageFormat::Jpeg:
-      return decodeJpeg(file, maxPixels);
+      return decodeJpeg(descriptor, maxPixels);
     case ImageFormat::Tiff:
-      return readWithVtk(file, maxPixels);
+      return readWithVtk("/proc/self/fd/" + std::to_string(descriptor), maxPixels);
     case ImageFormat::Other:
-      return decodeOther(file, maxPixels);
+      return decodeOther(descriptor, maxPixels);
     case ImageFormat::Unreadable:
       break;
   }
@@ -96,23 +105,11 @@ DecodedImage readImage(const std::string& file, std::int64_t maxPixels)
   return unreadable;
 }
 
-// Whether `file` is `root` or below it, both free of links and `..`.
-bool inside(const fs::path& file, const fs::path& root)
+// `file` relative to `root`, lexically; empty where it does not start there.
+fs::path below(const fs::path& file, const fs::path& root)
 {
-  auto part = file.begin();
-  for (const fs::path& rootPart : root)
-  {
-    if (rootPart.empty())
-    {
-      continue; // a trailing separator
-    }
-    if (part == file.end() || *part != rootPart)
-    {
-      return false;
-    }
-    ++part;
-  }
-  return true;
+  const fs::path relative = file.lexically_relative(root);
+  return relative.empty() || *relative.begin() == ".." ? fs::path() : relative;
 }
 
 bool transformed(const tinyobj::texture_option_t& options)
@@ -134,27 +131,58 @@ MapCache::MapCache(MapRules rules)
   if (!this->Rules.root.empty())
   {
     std::error_code error;
-    this->Root = fs::weakly_canonical(fs::absolute(this->Rules.root, error), error);
+    this->Given = fs::absolute(this->Rules.root, error).lexically_normal();
+    if (this->Given.filename().empty())
+    {
+      this->Given = this->Given.parent_path(); // "root/": its last element is empty
+    }
+    this->Root = fs::weakly_canonical(this->Given, error);
+    this->RootFolder = ::open(this->Root.c_str(), O_PATH | O_DIRECTORY | O_CLOEXEC);
   }
 }
 
-std::string MapCache::refusal(const fs::path& file) const
+MapCache::~MapCache()
 {
+  if (this->RootFolder >= 0)
+  {
+    ::close(this->RootFolder);
+  }
+}
+
+int MapCache::open(const fs::path& file, std::string& why) const
+{
+  const auto opened = [&why](int descriptor)
+  {
+    if (descriptor < 0)
+    {
+      why = std::string("cannot be opened (") + std::strerror(errno) + ")";
+    }
+    return descriptor;
+  };
   if (this->Rules.root.empty())
   {
-    return {};
+    return opened(::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
   }
+  const std::string outside = "is outside the texture root '" + this->Rules.root.string() + "'";
   std::error_code error;
-  const fs::path resolved = fs::canonical(file, error);
-  if (error)
+  const fs::path absolute = fs::absolute(file, error);
+  fs::path relative = below(absolute, this->Given);
+  if (relative.empty())
   {
-    return "cannot be resolved (" + error.message() + ")";
+    relative = below(absolute, this->Root); // the root as its links resolve
   }
-  if (this->Root.empty() || !inside(resolved, this->Root))
+  if (this->RootFolder < 0 || relative.empty())
   {
-    return "is outside the texture root '" + this->Rules.root.string() + "'";
+    why = outside;
+    return -1;
   }
-  return {};
+  const int descriptor = openBeneath(this->RootFolder, relative);
+  if (descriptor < 0 && (errno == EXDEV || errno == ELOOP))
+  {
+    why = outside;
+    return -1;
+  }
+  return opened(descriptor);
 }
 
 vtkTexture* MapCache::texture(
@@ -165,10 +193,11 @@ vtkTexture* MapCache::texture(
   if (image == this->Images.end())
   {
     Image read;
-    read.why = this->refusal(file);
-    if (read.why.empty())
+    const int descriptor = this->open(file, read.why);
+    if (descriptor >= 0)
     {
-      DecodedImage decoded = readImage(path, this->Rules.maxPixels);
+      DecodedImage decoded = readImage(descriptor, this->Rules.maxPixels);
+      ::close(descriptor);
       read.data = decoded.image;
       read.why = decoded.problem;
     }

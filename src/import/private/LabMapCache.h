@@ -30,6 +30,9 @@ class MapCache
 {
 public:
   explicit MapCache(MapRules rules);
+  ~MapCache();
+  MapCache(const MapCache&) = delete;
+  MapCache& operator=(const MapCache&) = delete;
 
   /// The texture of this image file with these options (-s and -o become its
   /// transform, -clamp its edge clamping); null, with `why` set, when it cannot be read
@@ -44,11 +47,14 @@ private:
     vtkSmartPointer<vtkImageData> data; // null: unreadable or refused, as `why` says
     std::string why;
   };
-  /// Why the rules refuse this file, or empty.
-  std::string refusal(const std::filesystem::path& file) const;
+  /// The file opened for reading, inside the root when there is one (in one step: nothing
+  /// can be swapped between a check and the open); -1, with `why` set, when it cannot be.
+  int open(const std::filesystem::path& file, std::string& why) const;
 
   MapRules Rules;
-  std::filesystem::path Root; // the root with links resolved, when given
+  std::filesystem::path Given; // the root as given, absolute, when given
+  std::filesystem::path Root;  // the root with links resolved
+  int RootFolder = -1;         // the root, open
   std::map<std::string, Image> Images;
   std::map<std::string, vtkSmartPointer<vtkTexture>> Textures;
 };
