@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -118,6 +119,7 @@ TEST(App, BadOptionsAreOneLineAndExitTwo)
   expectFailure({ "--camera-position", "1,2,3", "--camera-focal-point", "1,2,3" }, 2,
     "--camera-focal-point: the camera cannot look at its own position");
   expectFailure({ "--camera-view-angle", "200" }, 2, "--camera-view-angle: 200 is out of range [0.001, 179]");
+  expectFailure({ "--up", "z" }, 2, "--up: unknown axis 'z' (expected +x, -x, +y, -y, +z or -z)");
   // The scene file's range, not merely (0, 180).
   expectFailure({ "--camera-view-angle", "179.5" }, 2, "--camera-view-angle: 179.5 is out of range [0.001, 179]");
   expectFailure({ "--reference-threshold", "-1", "--reference", out("ref.png") }, 2,
@@ -290,4 +292,49 @@ TEST(App, TheSameSceneGivesTheSamePixelsEveryTimeOnEachHeadlessBackend)
       EXPECT_EQ(labtest::maxChannelDifference(first, again), 0) << backend << " render " << i;
     }
   }
+}
+
+// A pillar along z: seen end-on from the default front (+y up, as before), standing upright
+// with --up +z or a scene's camera "up"; --up +y is today's picture to the pixel.
+TEST(App, UpIsTheDefaultViewsUpAxis)
+{
+  const std::string pillar = out("pillar.obj");
+  std::ofstream(pillar) << "v -0.1 -0.1 0\nv 0.1 -0.1 0\nv 0.1 0.1 0\nv -0.1 0.1 0\n"
+                           "v -0.1 -0.1 2\nv 0.1 -0.1 2\nv 0.1 0.1 2\nv -0.1 0.1 2\n"
+                           "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const std::string scene = out("pillar.json");
+  std::ofstream(scene) << R"({"camera": {"up": "+z"}, "background": [0, 0, 0], "objects": [{"model": "pillar.obj"}]})";
+  // The height over the width of what is not background.
+  const auto tallness = [](const labtest::Image& image)
+  {
+    int left = image.width, right = -1, top = image.height, bottom = -1;
+    for (int y = 0; y < image.height; ++y)
+    {
+      for (int x = 0; x < image.width; ++x)
+      {
+        const std::uint8_t* p = image.at(x, y);
+        if (p[0] + p[1] + p[2] > 30)
+        {
+          left = std::min(left, x);
+          right = std::max(right, x);
+          top = std::min(top, y);
+          bottom = std::max(bottom, y);
+        }
+      }
+    }
+    return right < left ? 0.0 : double(bottom - top + 1) / (right - left + 1);
+  };
+  const std::vector<std::string> black{ "--background", "0,0,0", "--quiet" };
+  const auto with = [&](std::vector<std::string> arguments)
+  {
+    arguments.insert(arguments.end(), black.begin(), black.end());
+    return render("up.png", arguments);
+  };
+  const labtest::Image plain = with({ pillar });
+  EXPECT_LT(tallness(plain), 1.2) << "end-on: about square";
+  EXPECT_EQ(labtest::maxChannelDifference(plain, with({ pillar, "--up", "+y" })), 0);
+  const labtest::Image upright = with({ pillar, "--up", "+z" });
+  EXPECT_GT(tallness(upright), 4) << "standing: 2 tall, 0.2 wide";
+  EXPECT_GT(tallness(with({ pillar, "--up", "-z" })), 4);
+  EXPECT_EQ(labtest::maxChannelDifference(upright, with({ scene })), 0) << "the scene's camera.up";
 }

@@ -111,6 +111,19 @@ TEST_F(SceneFile, LeftOutPartsStayUnset)
     (lablight::Vec3{ 1, 2, 3 }));
 }
 
+TEST_F(SceneFile, UpIsOneOfTheSixAxes)
+{
+  EXPECT_FALSE(this->load("{}").camera.upAxis) << "none given: +y, as before";
+  EXPECT_EQ(this->load(R"({"camera": {"up": "+z"}})").camera.upAxis, (lablight::Vec3{ 0, 0, 1 }));
+  EXPECT_EQ(this->load(R"({"camera": {"up": "-x"}})").camera.upAxis, (lablight::Vec3{ -1, 0, 0 }));
+  EXPECT_EQ(lablight::parseUpAxis("+y"), (lablight::Vec3{ 0, 1, 0 }));
+  EXPECT_EQ(lablight::parseUpAxis("-z"), (lablight::Vec3{ 0, 0, -1 }));
+  for (const char* bad : { "", "y", "+w", "++y", "+Y", "+yy" })
+  {
+    EXPECT_FALSE(lablight::parseUpAxis(bad)) << bad;
+  }
+}
+
 TEST_F(SceneFile, EveryMistakeNamesTheFileAndTheKeyPath)
 {
   const std::string file = this->path() + ": ";
@@ -151,6 +164,8 @@ TEST_F(SceneFile, EveryMistakeNamesTheFileAndTheKeyPath)
     { R"({"camera": {"position": [1,2,3], "focal_point": [1,2,3]}})",
       "camera.focal_point: the camera cannot look at its own position" },
     { R"({"camera": {"fov": 30}})", "camera.fov: unknown key" },
+    { R"({"camera": {"up": "z"}})", "camera.up: unknown value 'z' (expected +x, -x, +y, -y, +z, -z)" },
+    { R"({"camera": {"up": [0, 0, 1]}})", "camera.up: expected a string, got array" },
     { R"({"camera": {"position": [0,10,0], "focal_point": [0,0,0], "view_up": [0,2,0]}})",
       "camera.view_up: it lies along the line of sight" },
     { R"({"background": [0, 0, 1.5]})", "background[2]: 1.5 is out of range [0, 1]" },

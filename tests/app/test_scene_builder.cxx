@@ -9,15 +9,24 @@
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
+#include <vtkCamera.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSphereSource.h>
 
 #include <gtest/gtest.h>
 
+#define GLM_ENABLE_EXPERIMENTAL
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/gtx/string_cast.hpp>
+
 #include <cmath>
+#include <optional>
 #include <set>
+#include <tuple>
 
 namespace
 {
@@ -148,4 +157,46 @@ TEST(SceneBuilder, TheDefaultRigDoesNotWashOutAWhiteMatteSurface)
   EXPECT_GE(key.r, 0.8) << "and still be bright";
   EXPECT_GE(key.r - fill.r, 0.1) << "the key light's side is visibly brighter than the fill's";
   EXPECT_NE(key.b, key.r) << "the fill is a little cooler than the key";
+}
+
+// No camera given: the view from the front with the up axis up, fitted to the scene (VTK's
+// from +z for +y, as before; from -y for +z, as F3D's --up), and back to it from anywhere,
+// as the viewer's reset key places it.
+TEST(SceneBuilder, TheDefaultCameraLooksFromTheFrontWithTheUpAxisUp)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(1, 2, 3);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const glm::dvec3 centre(1, 2, 3);
+  const std::vector<std::tuple<std::optional<lablight::Vec3>, glm::dvec3, glm::dvec3>> cases = {
+    { std::nullopt, { 0, 0, -1 }, { 0, 1, 0 } },
+    { lablight::Vec3{ 0, 1, 0 }, { 0, 0, -1 }, { 0, 1, 0 } },
+    { lablight::Vec3{ 0, -1, 0 }, { 0, 0, -1 }, { 0, -1, 0 } },
+    { lablight::Vec3{ 0, 0, 1 }, { 0, 1, 0 }, { 0, 0, 1 } },
+    { lablight::Vec3{ 0, 0, -1 }, { 0, -1, 0 }, { 0, 0, -1 } },
+    { lablight::Vec3{ 1, 0, 0 }, { 0, 0, -1 }, { 1, 0, 0 } },
+    { lablight::Vec3{ -1, 0, 0 }, { 0, 0, -1 }, { -1, 0, 0 } },
+  };
+  for (const auto& [axis, looking, up] : cases)
+  {
+    camera->Azimuth(70); // moved by hand
+    camera->Elevation(20);
+    camera->Roll(30);
+    lablight::CameraSpec spec;
+    spec.upAxis = axis;
+    lablight::placeCamera(spec, renderer);
+    const glm::dvec3 dop = glm::make_vec3(camera->GetDirectionOfProjection());
+    const glm::dvec3 viewUp = glm::make_vec3(camera->GetViewUp());
+    const glm::dvec3 focal = glm::make_vec3(camera->GetFocalPoint());
+    const std::string name = axis ? glm::to_string(glm::make_vec3(axis->data())) : "none";
+    EXPECT_LT(glm::distance(dop, looking), 1e-9) << name << ": looking along " << glm::to_string(dop);
+    EXPECT_LT(glm::distance(viewUp, up), 1e-9) << name << ": up " << glm::to_string(viewUp);
+    EXPECT_LT(glm::distance(focal, centre), 1e-9) << name;
+  }
 }

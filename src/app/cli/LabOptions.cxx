@@ -101,6 +101,7 @@ struct Texts
   std::string cameraFocalPoint;
   std::string cameraViewUp;
   std::string cameraViewAngle;
+  std::string up;
   std::string maxTexturePixels;
   std::string referenceMetric = "vtk";
   std::string referenceThreshold;
@@ -363,6 +364,14 @@ void convert(const Texts& texts, Options& options)
     }
     options.camera.viewAngle = (*degrees)[0];
   }
+  if (!texts.up.empty())
+  {
+    options.camera.upAxis = parseUpAxis(texts.up);
+    if (!options.camera.upAxis)
+    {
+      usageError("--up: unknown axis '" + texts.up + "' (expected +x, -x, +y, -y, +z or -z)");
+    }
+  }
   checkCamera(options.camera);
   ReferenceSettings& reference = options.referenceSettings;
   const auto metric = parseMetric(texts.referenceMetric);
@@ -459,6 +468,7 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--camera-focal-point", texts.cameraFocalPoint, "camera focal point X,Y,Z");
   app.add_option("--camera-view-up", texts.cameraViewUp, "camera view up X,Y,Z");
   app.add_option("--camera-view-angle", texts.cameraViewAngle, "camera view angle in degrees");
+  app.add_option("--up", texts.up, "the default view's up axis: +x, -x, +y (default), -y, +z or -z");
   app.add_option(
     "--reference", options.reference, "compare the render with this baseline PNG; exit 4 when they differ");
   app.add_option("--reference-metric", texts.referenceMetric, "how to compare: vtk, ssim or pixels")

@@ -280,7 +280,11 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
 
 void readCamera(const Checked& node, CameraSpec& camera)
 {
-  node.onlyKeys({ "position", "focal_point", "view_up", "view_angle" });
+  node.onlyKeys({ "position", "focal_point", "view_up", "view_angle", "up" });
+  if (node.has("up"))
+  {
+    camera.upAxis = parseUpAxis(node.at("up").oneOf({ "+x", "-x", "+y", "-y", "+z", "-z" }));
+  }
   if (node.has("position"))
   {
     camera.position = node.at("position").vec3(range::coordinate);
@@ -310,6 +314,17 @@ void readCamera(const Checked& node, CameraSpec& camera)
     }
   }
 }
+}
+
+std::optional<Vec3> parseUpAxis(const std::string& name)
+{
+  if (name.size() != 2 || (name[0] != '+' && name[0] != '-') || name[1] < 'x' || name[1] > 'z')
+  {
+    return std::nullopt;
+  }
+  Vec3 axis{ 0, 0, 0 };
+  axis[size_t(name[1] - 'x')] = name[0] == '+' ? 1 : -1;
+  return axis;
 }
 
 std::string fileProblem(const std::string& path)
@@ -439,6 +454,7 @@ void overlaySettings(Scene& scene, const Scene& given)
   replaceIfGiven(scene.camera.focalPoint, given.camera.focalPoint);
   replaceIfGiven(scene.camera.viewUp, given.camera.viewUp);
   replaceIfGiven(scene.camera.viewAngle, given.camera.viewAngle);
+  replaceIfGiven(scene.camera.upAxis, given.camera.upAxis);
   replaceIfGiven(scene.background, given.background);
   replaceIfGiven(scene.shading, given.shading);
   replaceIfGiven(scene.colorSpace, given.colorSpace);

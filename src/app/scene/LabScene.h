@@ -43,7 +43,11 @@ struct CameraSpec
   std::optional<Vec3> focalPoint;
   std::optional<Vec3> viewUp;
   std::optional<double> viewAngle;
+  std::optional<Vec3> upAxis; // the default view's up, +y when none (F3D's --up)
 };
+
+/// The axis an up axis as F3D writes it stands for ("+x", "-x", ... "-z"); none for any other text.
+std::optional<Vec3> parseUpAxis(const std::string& name);
 
 struct Scene
 {

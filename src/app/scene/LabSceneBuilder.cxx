@@ -425,6 +425,11 @@ void rebuildData(
 void placeCamera(const CameraSpec& spec, vtkRenderer* renderer)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
+  // From the front: VTK's view from +z with +y up, turned so that +y becomes the up axis.
+  const Vec3 axis = spec.upAxis.value_or(Vec3{ 0, 1, 0 });
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(0, -axis[2], axis[2] == 0 ? 1 : 0);
+  camera->SetViewUp(axis.data());
   renderer->ResetCamera(); // fits the scene at VTK's 30 degrees
   if (spec.viewAngle)
   {
