@@ -28,6 +28,9 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# Polygons of more than 4096 corners are triangulated by CGAL's constrained Delaunay
+# triangulation (header-only here; it brings GMP).
+find_package(CGAL 5 REQUIRED)
 # Textures and baselines are decoded with libpng and libjpeg-turbo directly (VTK's readers
 # let libpng's longjmp kill the process on a corrupt file): the same libraries VTK links.
 find_package(PNG REQUIRED)

@@ -14,6 +14,7 @@ vtk_module_add_module(LabLight::Import
     private/LabObjMesh.cxx
     private/LabObjParse.cxx
     private/LabObjPiece.cxx
+    private/LabPolygonDelaunay.cxx
     private/LabOpenBeneath.cxx
     private/LabTriangulate.cxx
   HEADERS vtkLabOBJImporter.h
@@ -21,6 +22,6 @@ vtk_module_add_module(LabLight::Import
 # The parser's and the map loader's headers (private/) are not installed; LabImageFile.h
 # is, for programs that read baselines and other images as safely as the maps.
 vtk_module_include(LabLight::Import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)
-# tinyobjloader (MTL files), libpng, libjpeg and stb_image (maps) are used inside the module only:
+# tinyobjloader (MTL files), libpng, libjpeg and stb_image (maps), CGAL (large polygons) are used inside the module only:
 # none of their headers is installed.
-vtk_module_link(LabLight::Import PRIVATE tinyobjloader::tinyobjloader PNG::PNG JPEG::JPEG PkgConfig::stb)
+vtk_module_link(LabLight::Import PRIVATE tinyobjloader::tinyobjloader PNG::PNG JPEG::JPEG PkgConfig::stb CGAL::CGAL)

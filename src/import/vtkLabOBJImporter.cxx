@@ -5,6 +5,7 @@
 #include "LabMtl.h"
 #include "LabObjMesh.h"
 #include "LabObjParse.h"
+#include "LabTriangulate.h"
 
 #include <vtkActor.h>
 #include <vtkMapper.h>
@@ -96,7 +97,14 @@ void importModel(const fs::path& model, const char* fileNameMTL, const char* tex
   }
 
   ActorMaker maker(report, texturePath, std::move(mapRules));
-  const std::vector<vtkSmartPointer<vtkPolyData>> meshes = buildMeshes(data);
+  size_t fanned = 0;
+  const std::vector<vtkSmartPointer<vtkPolyData>> meshes = buildMeshes(data, fanned);
+  if (fanned > 0)
+  {
+    report.warning(0,
+      std::to_string(fanned) + " polygon(s) of more than " + std::to_string(earClippingLimit) +
+        " corners not simple (edges that cross, a corner repeated): triangulated as fans from their first corner");
+  }
   for (size_t m = 0; m < meshes.size(); ++m)
   {
     vtkPolyData* mesh = meshes[m];

@@ -17,6 +17,12 @@ target_link_libraries(test_mtl_meanings PRIVATE LabImportSummary LabFeatureScene
 target_include_directories(test_mtl_meanings PRIVATE ${PROJECT_SOURCE_DIR}/tests/shading)
 lablight_add_backend_test(test_mtl_meanings)
 
+# Polygons above the ear-clipping limit: a 100,000-corner comb's area and its pixels.
+lablight_add_test_program(test_large_polygons test_large_polygons.cxx)
+target_include_directories(test_large_polygons PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)
+target_link_libraries(test_large_polygons PRIVATE LabImportSummary)
+lablight_add_backend_test(test_large_polygons)
+
 # The parser itself (its private headers), cut into chosen pieces.
 lablight_add_test_program(test_obj_pieces test_obj_pieces.cxx)
 target_include_directories(test_obj_pieces PRIVATE ${PROJECT_SOURCE_DIR}/src/import/private)

@@ -95,23 +95,41 @@ TEST_F(ObjHostile, TheLargestSmoothingGroupIsAGroup)
 }
 
 // Ear clipping is quadratic: a 100,000-vertex polygon took 17-32 s, a 17M-index line ran
-// past a minute. Above earClippingLimit (4096) vertices a polygon is fanned, in n.
-TEST_F(ObjHostile, AHugePolygonIsFannedWithAWarningNamingItsLine)
+// past a minute. Above earClippingLimit (4096) vertices a polygon is triangulated in n log n.
+TEST_F(ObjHostile, AHugePolygonIsTriangulatedInBoundedTime)
 {
   const auto start = std::chrono::steady_clock::now();
   auto importer = this->importText(disc(100000));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(importer->GetErrorMessage(), "");
-  EXPECT_EQ(importer->GetWarnings(),
-    (std::vector<std::string>{ "model.obj: line 100001: a polygon of 100000 vertices, more than the 4096 that are "
-                               "ear-clipped: triangulated as a fan from its first vertex",
-      noMtllib }));
+  EXPECT_EQ(importer->GetWarnings(), std::vector<std::string>{ noMtllib });
   vtkPolyData* mesh = labtest::meshOf(importer, 0);
   EXPECT_EQ(mesh->GetNumberOfPolys(), 99998);
   const auto [sum, signedSum] = areas(mesh);
-  EXPECT_NEAR(sum, M_PI, 1e-3); // a convex polygon: the fan covers it once
+  EXPECT_NEAR(sum, M_PI, 1e-3);
   EXPECT_NEAR(signedSum, sum, 1e-6);
   EXPECT_LT(seconds, 10) << "bounded: the ear clipping it replaces took 17-32 s here";
+}
+
+// A huge polygon whose edges cross (the disc's corners in a scrambled order) cannot be
+// triangulated as a simple one: it is fanned, n - 2 triangles, with one warning.
+TEST_F(ObjHostile, AHugePolygonThatCrossesItselfIsFannedWithAWarning)
+{
+  const size_t n = 5000;
+  std::string text = disc(n);
+  text.erase(text.rfind("f"));
+  text += "f";
+  for (size_t i = 0; i < n; ++i)
+  {
+    text += " " + std::to_string(1 + (i * 1237) % n); // 1237 and 5000 share no factor: each corner once
+  }
+  auto importer = this->importText(text + "\n");
+  ASSERT_EQ(importer->GetErrorMessage(), "");
+  EXPECT_EQ(importer->GetWarnings(),
+    (std::vector<std::string>{ noMtllib,
+      "model.obj: 1 polygon(s) of more than 4096 corners not simple (edges that cross, a corner repeated): "
+      "triangulated as fans from their first corner" }));
+  EXPECT_EQ(labtest::meshOf(importer, 0)->GetNumberOfPolys(), vtkIdType(n - 2));
 }
 
 TEST_F(ObjHostile, APolygonAtTheLimitIsStillEarClipped)

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace lablight::obj
 {
@@ -127,14 +128,6 @@ public:
           this->triangle(ids[0], ids[1], ids[2]);
           *trianglePart++ = part;
         }
-        else if (ids.size() > earClippingLimit)
-        {
-          for (size_t t = 1; t + 1 < ids.size(); ++t) // a fan: the parse has warned
-          {
-            this->triangle(ids[0], ids[t], ids[t + 1]);
-            *trianglePart++ = part;
-          }
-        }
         else
         {
           polygon.clear();
@@ -144,7 +137,7 @@ public:
             polygon.push_back({ p[0], p[1], p[2] });
           }
           triangles.clear();
-          triangulatePolygon(polygon, triangles);
+          this->Fanned += triangulatePolygon(polygon, triangles) ? 0 : 1;
           for (size_t t = 0; t < triangles.size(); t += 3)
           {
             this->triangle(ids[triangles[t]], ids[triangles[t + 1]], ids[triangles[t + 2]]);
@@ -385,6 +378,11 @@ private:
   std::uint32_t Smoothing = 0;
   size_t Corners = 0;
   vtkIdType Triangles = 0;
+
+public:
+  size_t Fanned = 0; // large polygons that were not simple
+
+private:
   vtkIdType Lines = 0;
   vtkIdType LineIds = 0;
   vtkIdType Verts = 0;
@@ -395,23 +393,29 @@ private:
 };
 }
 
-std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data)
+std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data, size_t& fanned)
 {
   std::vector<vtkSmartPointer<vtkPolyData>> meshes(data.materialNames.size());
+  std::vector<size_t> fans(meshes.size(), 0);
   const auto build = [&](vtkIdType first, vtkIdType last)
   {
     for (vtkIdType m = first; m < last; ++m)
     {
-      meshes[m] = MeshBuilder(data).build(static_cast<std::int32_t>(m));
+      MeshBuilder builder(data);
+      meshes[m] = builder.build(static_cast<std::int32_t>(m));
+      fans[m] = builder.Fanned;
     }
   };
   if (data.corners.size() < minimumCornersInParallel)
   {
     build(0, static_cast<vtkIdType>(meshes.size())); // no thread pool started for it
-    return meshes;
   }
-  // One material per task (grain 1): their sizes differ too much to split evenly.
-  vtkSMPTools::For(0, static_cast<vtkIdType>(meshes.size()), 1, build);
+  else
+  {
+    // One material per task (grain 1): their sizes differ too much to split evenly.
+    vtkSMPTools::For(0, static_cast<vtkIdType>(meshes.size()), 1, build);
+  }
+  fanned = std::accumulate(fans.begin(), fans.end(), size_t(0));
   return meshes;
 }
 

@@ -21,8 +21,9 @@ constexpr const char* partArrayName = "PartId";
 
 /// The mesh of each material, in order, or null where no element uses it; built on all
 /// cores. Normals come from the file, or are computed per smoothing group (flat where
-/// the group is 0).
-std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data);
+/// the group is 0). `fanned` counts the polygons of more than earClippingLimit corners that
+/// are not simple, fanned from their first corner (LabTriangulate.h).
+std::vector<vtkSmartPointer<vtkPolyData>> buildMeshes(const ObjData& data, size_t& fanned);
 
 /// When the file has vertices but no elements: all of them as vertex cells.
 vtkSmartPointer<vtkPolyData> buildPointCloud(const ObjData& data);

@@ -3,7 +3,6 @@
 #include "LabObjLineReader.h"
 #include "LabObjLines.h"
 #include "LabObjNumbering.h"
-#include "LabTriangulate.h"
 
 #include <cmath>
 #include <cstring>
@@ -263,12 +262,6 @@ private:
     {
       ++this->Data.skippedElements;
       return;
-    }
-    if (kind == ElementKind::Face && written - first > earClippingLimit)
-    {
-      this->Report.warning(this->LineNumber,
-        "a polygon of " + std::to_string(written - first) + " vertices, more than the " +
-          std::to_string(earClippingLimit) + " that are ear-clipped: triangulated as a fan from its first vertex");
     }
     this->Corners = written;
     const size_t element = this->Start.before.elements + this->Elements++;

@@ -1,5 +1,7 @@
 #include "LabTriangulate.h"
 
+#include "LabPolygonDelaunay.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -68,10 +70,24 @@ std::vector<Point2> projected(const std::vector<std::array<float, 3>>& corners)
 }
 }
 
-void triangulatePolygon(const std::vector<std::array<float, 3>>& corners, std::vector<std::uint32_t>& triangles)
+bool triangulatePolygon(const std::vector<std::array<float, 3>>& corners, std::vector<std::uint32_t>& triangles)
 {
   const std::vector<Point2> points = projected(corners);
   const auto n = static_cast<std::uint32_t>(points.size());
+  if (n > earClippingLimit)
+  {
+    std::vector<std::array<double, 2>> ring(n);
+    std::transform(points.begin(), points.end(), ring.begin(), [](const Point2& p) { return std::array{ p.x, p.y }; });
+    if (delaunayTriangles(ring, triangles))
+    {
+      return true;
+    }
+    for (std::uint32_t t = 1; t + 1 < n; ++t)
+    {
+      triangles.insert(triangles.end(), { 0, t, t + 1 });
+    }
+    return false;
+  }
   // The vertices left, as a ring; only those that do not turn left can lie inside an
   // ear of a simple polygon, so only they are tested (a convex polygon tests none).
   std::vector<std::uint32_t> before(n);
@@ -136,5 +152,6 @@ void triangulatePolygon(const std::vector<std::array<float, 3>>& corners, std::v
   }
   const std::uint32_t first = std::min({ before[b], b, after[b] }); // as the vertices were numbered
   triangles.insert(triangles.end(), { first, after[first], after[after[first]] });
+  return true;
 }
 }

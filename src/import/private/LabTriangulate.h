@@ -1,4 +1,5 @@
-// Triangulating one polygon of an OBJ face, concave ones included (ear clipping).
+// Triangulating one polygon of an OBJ face, concave ones included: ear clipping for small
+// ones, CGAL's constrained Delaunay triangulation for large ones.
 #ifndef LabTriangulate_h
 #define LabTriangulate_h
 
@@ -9,15 +10,15 @@
 
 namespace lablight::obj
 {
-/// Polygons of up to this many vertices are ear-clipped, in at most about n^2 steps;
-/// larger ones are fanned from their first vertex, in n (exact for convex polygons,
-/// which polygons that large mostly are: caps, discs, outlines of flat tiles), with a
-/// warning naming the line. Ear clipping is quadratic, a 100,000-vertex one took 30 s.
+/// Polygons of up to this many vertices are ear-clipped, in at most about n^2 steps (fast
+/// for small ones, and bridged holes' repeated corners are handled); larger ones get a
+/// constrained Delaunay triangulation, in n log n (ear clipping took 30 s for 100,000).
 constexpr size_t earClippingLimit = 4096;
 
-/// Appends n - 2 triangles, as indices 0..n-1 into `corners` (3 <= n <= earClippingLimit
-/// positions), to `triangles`. Polygons that are not simple still give n - 2 triangles.
-void triangulatePolygon(const std::vector<std::array<float, 3>>& corners, std::vector<std::uint32_t>& triangles);
+/// Appends n - 2 triangles, as indices 0..n-1 into `corners` (n >= 3 positions), to
+/// `triangles`. Polygons that are not simple still give n - 2 triangles: above
+/// earClippingLimit a fan from the first corner, and the answer is false.
+bool triangulatePolygon(const std::vector<std::array<float, 3>>& corners, std::vector<std::uint32_t>& triangles);
 }
 
 #endif
