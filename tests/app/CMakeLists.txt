@@ -30,8 +30,8 @@ add_dependencies(test_data_files lablight)
 add_test(NAME test_data_files COMMAND test_data_files)
 set_tests_properties(test_data_files PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 
-# Real files from Debian packages (mayavi2's data), fetched into a cache by a fixture; none
-# is committed.
+# Real files from Debian packages (mayavi2's data, Stellarium's scenery), fetched into a cache
+# by a fixture; none is committed.
 set(LABLIGHT_TEST_DATA ${PROJECT_BINARY_DIR}/test-data CACHE PATH "Where scripts/fetch-test-data caches real files")
 add_test(NAME fetch_test_data COMMAND ${PROJECT_SOURCE_DIR}/scripts/fetch-test-data ${LABLIGHT_TEST_DATA})
 set_tests_properties(fetch_test_data PROPERTIES FIXTURES_SETUP real_data TIMEOUT 300)
@@ -41,6 +41,14 @@ target_compile_definitions(test_real_data PRIVATE LABLIGHT_TEST_DATA="${LABLIGHT
 add_dependencies(test_real_data lablight)
 add_test(NAME test_real_data COMMAND test_real_data)
 set_tests_properties(test_real_data PROPERTIES FIXTURES_REQUIRED real_data ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+# Stellarium's Sterngarten (stellarium-data, optional: skipped where it could not be fetched).
+lablight_add_test_program(test_real_scenery test_real_scenery.cxx)
+target_link_libraries(test_real_scenery PRIVATE LabLightApp)
+target_compile_definitions(test_real_scenery PRIVATE LABLIGHT_TEST_DATA="${LABLIGHT_TEST_DATA}")
+lablight_add_backend_test(test_real_scenery)
+foreach(backend egl osmesa x)
+  set_tests_properties(test_real_scenery.${backend} PROPERTIES FIXTURES_REQUIRED real_data)
+endforeach()
 
 # Colouring by an array against the CPU reference, with tests/shading's feature scene.
 lablight_add_test_program(test_data_colouring test_data_colouring.cxx)
