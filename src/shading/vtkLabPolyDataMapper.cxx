@@ -6,7 +6,9 @@
 #include "vtkLabLightGrid.h"
 
 #include <vtkActor.h>
+#include <vtkInformation.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderPass.h>
 #include <vtkOpenGLVertexBufferObjectGroup.h>
 #include <vtkProperty.h>
 #include <vtkShaderProgram.h>
@@ -119,6 +121,37 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
     replacements.push_back(lablight::noLightReplacement(maps));
   }
   this->Internals->Primitives[this->LastBoundBO].Lit = lablight::replaceInShader(fs, replacements);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+void vtkLabPolyDataMapper::ReplaceShaderRenderPass(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor, bool prePass)
+{
+  vtkInformation* info = actor->GetPropertyKeys();
+  if (actor->GetProperty()->GetLighting() || !info || !info->Has(vtkOpenGLRenderPass::RenderPasses()))
+  {
+    this->Superclass::ReplaceShaderRenderPass(shaders, ren, actor, prePass);
+    return;
+  }
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string gs = shaders[vtkShader::Geometry]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  for (int i = 0; i < info->Length(vtkOpenGLRenderPass::RenderPasses()); ++i)
+  {
+    auto* pass = static_cast<vtkOpenGLRenderPass*>(info->Get(vtkOpenGLRenderPass::RenderPasses(), i));
+    if (pass->IsA("vtkShadowMapPass"))
+    {
+      continue;
+    }
+    const bool done = prePass ? pass->PreReplaceShaderValues(vs, gs, fs, this, actor)
+                              : pass->PostReplaceShaderValues(vs, gs, fs, this, actor);
+    if (!done)
+    {
+      vtkErrorMacro("vtkOpenGLRenderPass::ReplaceShaderValues failed for " << pass->GetClassName());
+    }
+  }
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Geometry]->SetSource(gs);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
 

@@ -55,6 +55,10 @@ protected:
 
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor) override;
+  /// VTK's render passes' code, but for the shadow map pass's on an unlit actor (an MTL's
+  /// illum 0): VTK's shadow code reads what only lit shaders declare, and unlit has no light to shadow.
+  void ReplaceShaderRenderPass(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor, bool prePass) override;
   void SetLightingShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
 
 private:

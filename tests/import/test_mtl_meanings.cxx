@@ -38,7 +38,8 @@ class MtlMeanings : public labtest::ObjTestFolder
 {
 protected:
   /// The quad of material `mtl` (its map_Kd a uniform image of `texel`), under the front light.
-  labtest::Image render(const std::string& mtl, lablight::ColorSpace colorSpace = lablight::ColorSpace::Linear)
+  labtest::Image render(
+    const std::string& mtl, lablight::ColorSpace colorSpace = lablight::ColorSpace::Linear, bool shadows = false)
   {
     vtkNew<vtkImageData> image;
     image->SetDimensions(2, 2, 1);
@@ -65,6 +66,7 @@ protected:
       return {};
     }
     lablight::setLabLook(scene.renderer, { lablight::ShadingModel::BlinnPhong, true, colorSpace });
+    lablight::setShadows(scene.renderer, shadows);
     return labtest::grab(scene.window);
   }
 
@@ -145,16 +147,20 @@ TEST_F(MtlMeanings, Illum1DropsTheSpecularTerm)
     << "worst " << worst;
 }
 
-// Kd x texel as written, in either colour space: no light, no decoding.
+// Kd x texel as written, in either colour space: no light, no decoding; with shadow maps
+// on too (VTK's shadow code did not compile for an unlit actor: the quad was not drawn).
 TEST_F(MtlMeanings, Illum0IsKdAloneUnlit)
 {
   for (const lablight::ColorSpace space : { lablight::ColorSpace::Linear, lablight::ColorSpace::SRGB })
   {
-    const labtest::Image image = this->render(material + "Ks 0.6 0.6 0.6\nillum 0\n", space);
-    ASSERT_GT(image.width, 0);
-    double worst = 0;
-    EXPECT_GE(fractionMatching(image, [](const glm::dvec3&) { return kd * (texel / 255.0); }, worst), fractionWithin)
-      << "colour space " << int(space) << ": worst " << worst;
+    for (const bool shadows : { false, true })
+    {
+      const labtest::Image image = this->render(material + "Ks 0.6 0.6 0.6\nillum 0\n", space, shadows);
+      ASSERT_GT(image.width, 0);
+      double worst = 0;
+      EXPECT_GE(fractionMatching(image, [](const glm::dvec3&) { return kd * (texel / 255.0); }, worst), fractionWithin)
+        << "colour space " << int(space) << (shadows ? ", shadows" : "") << ": worst " << worst;
+    }
   }
 }
 
