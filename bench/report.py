@@ -29,6 +29,9 @@ CURVES = {
     "point lights (small lamps, Kq 2000)": ("bench_many_lights_lamps.json", "lights",
                [("ManyPointLights", "culled_ms", "tile-culled"), ("ManyPointLights", "unculled_ms", "unculled")],
                "point lights over lab8", "frame time (ms)"),
+    "shadowed lights": ("bench_shadows.json", "shadowed",
+                        [("ShadowedLights", "shadowed_ms", "shadows"), ("ShadowedLights", "none_ms", "no shadows")],
+                        "lights casting shadows over lab8 (of 8 lights)", "still frame time (ms)"),
     "copies": ("bench_scatter.json", "copies",
                [("instanced", "real_time", "instanced (vtkLabInstancedMapper)"),
                 ("actors", "real_time", "an actor per copy")], "copies of the crate", "frame time (ms)"),
@@ -45,6 +48,12 @@ CSV_CURVES = {
 TABLES = {
     "shading at two resolutions": ("bench_shading_scale.json", "ShadingAtResolution", "x".join,
                                    {"lab_ms": "lab (ms)", "vtk_ms": "VTK (ms)", "lab_over_vtk": "lab / VTK"}),
+    "shadows on lab8": ("bench_shadows.json", "ShadowedFrames", lambda args: "lab8, 1280x720",
+                        {"none_ms": "no shadows (ms)", "directional_ms": "directional's (ms)",
+                         "directional_over_none": "ratio", "point_ms": "a point light's (ms)",
+                         "point_over_none": "ratio", "redraw_ms": "maps drawn again (ms)",
+                         "orbit_ms": "orbit (ms)", "orbit_shadowed_ms": "orbit, shadows (ms)",
+                         "orbit_over_plain": "ratio"}),
 }
 
 

@@ -203,6 +203,48 @@ class KnownQuad(unittest.TestCase):
                                      lablight.vtkLabShading.Phong)
 
 
+class Shadows(unittest.TestCase):
+    """A small square at z = 1 over the known quad, lit along (1, 0, -1): its shadow falls on
+    the quad at x in [0.7, 1.3], where with the light's shadows on only its ambient term is left."""
+
+    def render(self, shadows):
+        renderer = vtkRenderer()
+        for origin, p1, p2 in (((-1, -1, 0), (1, -1, 0), (-1, 1, 0)), ((-0.3, -0.3, 1), (0.3, -0.3, 1), (-0.3, 0.3, 1))):
+            plane = vtkPlaneSource()
+            plane.SetOrigin(*origin)
+            plane.SetPoint1(*p1)
+            plane.SetPoint2(*p2)
+            mapper = vtkPolyDataMapper()
+            mapper.SetInputConnection(plane.GetOutputPort())
+            actor = vtkActor()
+            actor.SetMapper(mapper)
+            actor.GetProperty().SetDiffuseColor(0.8, 0.8, 0.8)
+            actor.GetProperty().SetSpecular(0.0)
+            renderer.AddActor(actor)
+        light = directional((1, 0, -1))
+        light.SetShadows(shadows)
+        renderer.AddLight(light)
+        camera = renderer.GetActiveCamera()
+        camera.SetPosition(0, 0, EYE_Z)
+        camera.SetFocalPoint(0, 0, 0)
+        camera.SetViewAngle(VIEW_ANGLE)
+        camera.SetClippingRange(0.5, 20.0)
+        self.assertEqual(lablight.vtkLabShading.Apply(renderer), 0)
+        window = start_window()
+        window.AddRenderer(renderer)
+        return grab(window)[1]
+
+    def test_a_light_with_shadows_on_leaves_its_ambient_term_in_the_shadow(self):
+        t = math.tan(math.radians(VIEW_ANGLE) / 2)
+        x = int((0.85 / (EYE_Z * t) + 1) / 2 * SIZE)  # the quad at (0.85, 0, 0)
+        lit = 255 * 0.8 * (0.2 + math.sqrt(0.5))
+        hidden = 255 * 0.8 * 0.2
+        for shadows, expected in ((False, lit), (True, hidden)):
+            got = self.render(shadows)(x, SIZE // 2)
+            self.assertLessEqual(max(abs(g - expected) for g in got), 3, "shadows %s: got %s, expected %g"
+                                 % (shadows, got, expected))
+
+
 class ImportedObj(unittest.TestCase):
     def test_crate_renders_with_the_lab_shading(self):
         renderer = vtkRenderer()
