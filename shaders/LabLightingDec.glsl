@@ -54,7 +54,7 @@ uniform vec4 labShadowMap[LAB_MAX_SHADOWS];         // first tile, texel width, 
 uniform vec3 labShadowPosition[LAB_MAX_SHADOWS];    // the light, eye space
 uniform mat3 labEyeToWorld;                         // a point light's faces are the world's axes
 uniform vec2 labShadowTexel;                        // one atlas texel
-uniform int labShadowRadius;                        // the filter's half side, in texels
+uniform int labShadowRadius;                        // the filter's half side less half a texel: 0, 1, 2 or 3
 #endif
 #endif
 
@@ -129,8 +129,9 @@ vec2 labMapCoordinate(mat4 transform, vec2 tcoord)
 
 #if LAB_SHADOWS > 0
 // The share of a light that reaches P past the casters in its shadow map s: 1 lit, 0 hidden,
-// between at a soft edge (percentage-closer filtering over (2r+1)^2 taps, each a bilinear mix
-// of four comparisons). Before the lookup P moves off its surface, along N as far as the
+// between at a soft edge: percentage-closer filtering over (2r+1)^2 texels, read by (2r)^2
+// taps half a texel off the texels' centres (r = 0: one), each a bilinear mix of four
+// comparisons, which together weigh the texels as a tent. Before the lookup P moves off its surface, along N as far as the
 // filter reaches sideways times the sine of the surface's tilt from the map's view (so that
 // the taps beside P, which see the surface nearer or farther, do not shadow it), and half a
 // texel towards the light, both in texels of the map where P falls.
@@ -156,15 +157,17 @@ float labShadowLit(int s, vec3 P, vec3 N, vec3 L)
   vec4 c = labShadowMatrix[tile] * vec4(biased, 1.0);
   vec3 at = c.xyz / c.w;
   vec4 rect = labShadowTile[tile];
+  int taps = max(2 * labShadowRadius, 1);
+  vec2 first = (0.5 - 0.5 * float(taps)) * labShadowTexel;
   float lit = 0.0;
-  for (int y = -labShadowRadius; y <= labShadowRadius; ++y)
+  for (int y = 0; y < taps; ++y)
   {
-    for (int x = -labShadowRadius; x <= labShadowRadius; ++x)
+    for (int x = 0; x < taps; ++x)
     {
-      lit += texture(labShadowAtlas, vec3(clamp(at.xy + vec2(x, y) * labShadowTexel, rect.xy, rect.zw), at.z));
+      vec2 tap = at.xy + first + vec2(x, y) * labShadowTexel;
+      lit += texture(labShadowAtlas, vec3(clamp(tap, rect.xy, rect.zw), at.z));
     }
   }
-  float side = float(2 * labShadowRadius + 1);
-  return lit / (side * side);
+  return lit / float(taps * taps);
 }
 #endif

@@ -39,7 +39,10 @@
     vec3 L = normalize(-labDirDirection[i]);
     float lit = labDirLit[i];
 #if LAB_SHADOWS > 0
-    lit *= labDirShadow[i] < 0 ? 1.0 : labShadowLit(labDirShadow[i], labP, labN, L);
+    if (labDirShadow[i] >= 0) // a branch, not a select: a light without a map never reads one
+    {
+      lit *= labShadowLit(labDirShadow[i], labP, labN, L);
+    }
 #endif
     labAddLight(labTerms, L, labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i], lit, labN, labV, labN_s);
   }
@@ -52,7 +55,10 @@
     float d = length(toLight);
     float lit = 1.0;
 #if LAB_SHADOWS > 0
-    lit = labPointShadow[i] < 0 ? 1.0 : labShadowLit(labPointShadow[i], labP, labN, toLight / d);
+    if (labPointShadow[i] >= 0)
+    {
+      lit = labShadowLit(labPointShadow[i], labP, labN, toLight / d);
+    }
 #endif
     labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labDecode(labPointColour[i]),
       labPointAmbient[i], labPointSpecular[i], lit, labN, labV, labN_s);
@@ -75,7 +81,10 @@
     vec4 k = texelFetch(labPointLights, ivec2(2, i), 0);
     float lit = 1.0;
 #if LAB_SHADOWS > 0
-    lit = position.w < 0.0 ? 1.0 : labShadowLit(int(position.w), labP, labN, toLight / d);
+    if (position.w >= 0.0)
+    {
+      lit = labShadowLit(int(position.w), labP, labN, toLight / d);
+    }
 #endif
     labAddLight(labTerms, toLight / d, labAttenuation(k.xyz, d) * labDecode(colour.rgb), colour.a, k.w, lit, labN,
       labV, labN_s);
@@ -88,7 +97,10 @@
     vec3 L = toLight / d;
     float lit = labSpotLit[i] * labSpotCone(L, labSpotDirection[i], labSpotCosInner[i], labSpotCosOuter[i]);
 #if LAB_SHADOWS > 0
-    lit *= labSpotShadow[i] < 0 ? 1.0 : labShadowLit(labSpotShadow[i], labP, labN, L);
+    if (labSpotShadow[i] >= 0)
+    {
+      lit *= labShadowLit(labSpotShadow[i], labP, labN, L);
+    }
 #endif
     labAddLight(labTerms, L, labAttenuation(labSpotAttenuation[i], d) * labDecode(labSpotColour[i]), labSpotAmbient[i],
       labSpotSpecular[i], lit, labN, labV, labN_s);
