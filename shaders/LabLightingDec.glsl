@@ -4,7 +4,7 @@
 // LAB_DIR_LIGHTS and LAB_SPOT_LIGHTS, LAB_UNROLLED_POINT_LIGHTS (up to LAB_MAX_UNROLLED_POINT_LIGHTS
 // point lights from uniforms; -1: from the light grid's textures), the index texture's width
 // LAB_INDEX_ROW, LAB_PHONG and
-// LAB_SRGB (0 or 1), and LAB_DECLARE_UNIFORMS when the uniforms are not VTK custom uniforms
+// LAB_SRGB and LAB_LINEAR_FACTORS (0 or 1), and LAB_DECLARE_UNIFORMS when the uniforms are not VTK custom uniforms
 // (which VTK then declares itself); each map's sampler as LAB_DIFFUSE_MAP, LAB_SPECULAR_MAP,
 // LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one.
 // Everything here compiles on its own: VTK's shaders that the lab does not light keep it unused.
@@ -95,6 +95,16 @@ vec3 labDecode(vec3 c)
   return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
 #else
   return c;
+#endif
+}
+
+// A material's colour: decoded as a file's colour is, but where it is linear (glTF's factors).
+vec3 labDecodeFactor(vec3 c)
+{
+#if LAB_LINEAR_FACTORS
+  return c;
+#else
+  return labDecode(c);
 #endif
 }
 

@@ -2,9 +2,9 @@
   // VTK's colour code gave diffuseColor (Kd), specularColor (Ks) and opacity (d); its normal
   // code normalVCVSOutput; vertexVC is the eye-space position. LabShaderCode.cxx puts
   // labDirLit[i] and labSpotLit[i], the shadow map's share of each light, before this.
-  vec3 labBase = labDecode(diffuseColor); // Kd x diffuse map texel
-  vec3 labSpec = labDecode(specularColor); // Ks x specular map texel (a map is data: not decoded)
-  vec3 labGlow = labDecode(labEmission);   // Ke x emissive map texel
+  vec3 labBase = labDecodeFactor(diffuseColor); // Kd x diffuse map texel
+  vec3 labSpec = labDecodeFactor(specularColor); // Ks x specular map texel (a map is data: not decoded)
+  vec3 labGlow = labDecodeFactor(labEmission);   // Ke x emissive map texel
   float labCutout = 1.0;                   // the alpha of map_d, else of map_Kd
 #ifdef LAB_DIFFUSE_MAP
   vec4 labDiffuseTexel = texture(LAB_DIFFUSE_MAP, labMapCoordinate(labDiffuseTransform, tcoordVCVSOutput));

@@ -90,6 +90,7 @@ private:
     settings.model = this->Look.model;
     settings.colorSpace = this->Look.colorSpace;
     settings.maps = this->Look.maps ? this->Maps() : lablight::LabMaps{};
+    settings.linearFactors = vtkLabShading::GetLinearFactors(this->Actor->GetProperty());
     settings.declareUniforms = false;
     const std::string declarations = lablight::lightingDeclarations(settings, rig);
     std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);

@@ -4,6 +4,7 @@
 #include "LabShaderCode.h"
 #include "LabShadowBaking.h"
 #include "vtkLabLightGrid.h"
+#include "vtkLabShading.h"
 
 #include <vtkActor.h>
 #include <vtkObjectFactory.h>
@@ -107,7 +108,9 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
   const lablight::LabMaps maps = this->MapsOf(actor);
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   vtkShaderProgram::Substitute(
-    fs, "//VTK::Light::Dec", lablight::lightingDeclarations({ this->ShadingModel, this->ColorSpace, maps, true }, rig));
+    fs, "//VTK::Light::Dec",
+    lablight::lightingDeclarations(
+      { this->ShadingModel, this->ColorSpace, maps, vtkLabShading::GetLinearFactors(actor->GetProperty()), true }, rig));
   shaders[vtkShader::Fragment]->SetSource(fs);
 
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);

@@ -5,6 +5,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationDoubleKey.h>
 #include <vtkInformationDoubleVectorKey.h>
+#include <vtkInformationIntegerKey.h>
 #include <vtkInformationObjectBaseKey.h>
 #include <vtkObjectFactory.h>
 #include <vtkProperty.h>
@@ -13,6 +14,7 @@
 
 vtkStandardNewMacro(vtkLabShading);
 vtkInformationKeyMacro(vtkLabShading, SHININESS, Double);
+vtkInformationKeyMacro(vtkLabShading, LINEAR_FACTORS, Integer);
 vtkInformationKeyMacro(vtkLabShading, ATTACHED_SHADING, ObjectBase);
 vtkInformationKeyMacro(vtkLabShading, LIGHT_GRID, ObjectBase);
 vtkInformationKeyRestrictedMacro(vtkLabShading, EMISSION, DoubleVector, 3);
@@ -42,6 +44,17 @@ void vtkLabShading::GetEmission(vtkProperty* property, double emission[3])
   {
     emission[i] = info && info->Has(EMISSION()) ? info->Get(EMISSION())[i] : mapped ? factor[i] : 0.0;
   }
+}
+
+void vtkLabShading::SetLinearFactors(vtkProperty* property, bool linear)
+{
+  property->GetInformation()->Set(LINEAR_FACTORS(), linear ? 1 : 0);
+}
+
+bool vtkLabShading::GetLinearFactors(vtkProperty* property)
+{
+  vtkInformation* info = property->GetInformation();
+  return info && info->Has(LINEAR_FACTORS()) && info->Get(LINEAR_FACTORS()) != 0;
 }
 
 double vtkLabShading::GetShininess(vtkProperty* property)

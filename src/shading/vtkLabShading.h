@@ -10,6 +10,7 @@
 class vtkActor;
 class vtkInformationDoubleKey;
 class vtkInformationDoubleVectorKey;
+class vtkInformationIntegerKey;
 class vtkInformationObjectBaseKey;
 class vtkProperty;
 class vtkRenderer;
@@ -53,6 +54,13 @@ public:
   static void SetEmission(vtkProperty* property, const double emission[3]);
   static void GetEmission(vtkProperty* property, double emission[3]);
   static vtkInformationDoubleVectorKey* EMISSION();
+
+  /// Whether the property's colours (Kd, Ks, Ke and the scalars' colours) are linear, as
+  /// glTF's factors are: the sRGB colour space then decodes only its maps' texels. Kept in
+  /// the property's information (LINEAR_FACTORS); set it before the first render.
+  static void SetLinearFactors(vtkProperty* property, bool linear);
+  static bool GetLinearFactors(vtkProperty* property);
+  static vtkInformationIntegerKey* LINEAR_FACTORS();
 
   /// On an actor's property keys: the lab shading attached to it (attachLabShading).
   static vtkInformationObjectBaseKey* ATTACHED_SHADING();

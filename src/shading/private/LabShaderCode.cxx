@@ -82,6 +82,7 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
     define("LAB_INDEX_ROW", std::to_string(indexRow)) + define("LAB_SPOT_LIGHTS", std::to_string(rig.spot.size())) +
     define("LAB_PHONG", settings.model == ShadingModel::Phong ? "1" : "0") +
     define("LAB_SRGB", settings.colorSpace == ColorSpace::SRGB ? "1" : "0") +
+    define("LAB_LINEAR_FACTORS", settings.linearFactors ? "1" : "0") +
     define("LAB_DECLARE_UNIFORMS", settings.declareUniforms ? "1" : "0");
   const LabMaps& maps = settings.maps;
   for (const auto& [name, sampler] :
@@ -136,7 +137,7 @@ std::vector<Replacement> gridSamplerDeclarations()
 Replacement noLightReplacement(const LabMaps& maps)
 {
   // VTK declares no normal then; the emission needs none.
-  std::string glow = "labDecode(labEmission)";
+  std::string glow = "labDecodeFactor(labEmission)";
   if (!maps.emissive.empty())
   {
     glow += " * labDecode(texture(LAB_EMISSIVE_MAP, labMapCoordinate(labEmissiveTransform, tcoordVCVSOutput)).rgb)";

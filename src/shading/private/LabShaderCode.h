@@ -48,6 +48,7 @@ struct LabCodeSettings
   ShadingModel model = ShadingModel::BlinnPhong;
   ColorSpace colorSpace = ColorSpace::Linear;
   LabMaps maps;
+  bool linearFactors = false;  // the material's colours are linear (glTF's): only texels are decoded
   bool declareUniforms = true; // false: they are VTK custom uniforms, which VTK declares
 };
 
