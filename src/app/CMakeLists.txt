@@ -33,7 +33,6 @@ add_library(LabLightApp STATIC
   scene/LabImportedLights.cxx
   scene/LabJsonFile.cxx
   scene/LabModels.cxx
-  scene/LabPbrMaterial.cxx
   scene/LabScene.cxx
   scene/LabSceneBuilder.cxx
   viewer/LabViewer.cxx

@@ -1,38 +1,19 @@
 #include "vtkLabOutputWindow.h"
 
+#include "LabVtkMessages.h"
+
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 
 #include <iostream>
-#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkLabOutputWindow);
 
-// VTK writes "ERROR: In file.cxx, line 12\nvtkClass (0x55...): what\n\n": keep "vtkClass: what";
-// of a generic message ("Generic Warning: In file.cxx, line 12\nwhat"), "what".
 std::string vtkLabOutputWindow::OneLine(const std::string& text)
 {
-  std::istringstream lines(text);
-  std::string first;
-  std::string where;
-  for (std::string line; std::getline(lines, line);)
-  {
-    const size_t object = line.find(" (0x");
-    const size_t colon = line.find("): ");
-    if (object != std::string::npos && colon != std::string::npos && object < colon)
-    {
-      return line.substr(0, object) + ": " + line.substr(colon + 3);
-    }
-    const bool blank = line.find_first_not_of(" \t") == std::string::npos;
-    const bool location = line.find(": In ") != std::string::npos && line.find(", line ") != std::string::npos;
-    if (first.empty() && !blank)
-    {
-      (location && where.empty() ? where : first) = line;
-    }
-  }
-  return first.empty() ? where : first;
+  return lablight::vtkMessageLine(text);
 }
 
 void vtkLabOutputWindow::Install(bool verbose)

@@ -1,13 +1,18 @@
 vtk_module_add_module(LabLight::Import
   SOURCES
     LabImageFile.cxx
+    LabVtkMessages.cxx
+    vtkLabGLTFImporter.cxx
     vtkLabOBJImporter.cxx
+    vtkLabSceneImporter.cxx
     private/LabActorMaker.cxx
     private/LabHeightMap.cxx
     private/LabTangents.cxx
     private/LabMapCache.cxx
     private/LabMappedFile.cxx
     private/LabMtl.cxx
+    private/LabPbrMaterial.cxx
+    private/LabShadingKeys.cxx
     private/LabObjCount.cxx
     private/LabObjDiagnostics.cxx
     private/LabObjMerger.cxx
@@ -15,8 +20,8 @@ vtk_module_add_module(LabLight::Import
     private/LabObjParse.cxx
     private/LabObjPiece.cxx
     private/LabTriangulate.cxx
-  HEADERS vtkLabOBJImporter.h
-  NOWRAP_HEADERS LabImageFile.h LabObjPart.h)
+  HEADERS vtkLabGLTFImporter.h vtkLabOBJImporter.h vtkLabSceneImporter.h
+  NOWRAP_HEADERS LabImageFile.h LabObjPart.h LabVtkMessages.h)
 # The parser's and the map loader's headers (private/) are not installed; LabImageFile.h
 # is, for programs that read baselines and other images as safely as the maps.
 vtk_module_include(LabLight::Import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)

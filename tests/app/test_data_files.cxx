@@ -479,8 +479,9 @@ std::string vrmlSquare(const std::string& lights)
 }
 
 // The middle pixel of another tool's scene file (placed at z by a scene file) seen from 5
-// in front, in 0..1.
-glm::dvec3 middleOf(const std::string& name, const std::string& text, double z = 0, std::vector<std::string> options = {})
+// in front, in 0..1; in the linear look unless the options say (a glTF file alone gets srgb).
+glm::dvec3 middleOf(const std::string& name, const std::string& text, double z = 0,
+  std::vector<std::string> options = { "--color-space", "linear" })
 {
   const std::string file = folder() + "/" + name;
   writeText(file, text);
@@ -512,7 +513,7 @@ TEST(DataFiles, AnImportedScenesOwnLightsLightIt)
   // Two lights share the lab's ambient: 0.1 each.
   expectNear(middleOf("suns.wrl", vrmlSquare(sun + "\n" + sun)), 2 * 1.1 * 0.8 * glm::dvec3(1, 0.5, 0.25));
   // Lights given replace the file's.
-  expectNear(middleOf("sun.wrl", vrmlSquare(sun), 0, { "--light", "dir:0,0,-1:color=0.5,0.5,0.5" }),
+  expectNear(middleOf("sun.wrl", vrmlSquare(sun), 0, { "--light", "dir:0,0,-1:color=0.5,0.5,0.5", "--color-space", "linear" }),
     glm::dvec3(1.2 * 0.5));
   // glTF's point light at its node's origin, 1 above: attenuation 0.5 (VTK 9.1 alone puts it
   // 2 above); metallic 0 and roughness 1 are Ks 0.04 and Ns 1, whose specular term adds
@@ -522,7 +523,7 @@ TEST(DataFiles, AnImportedScenesOwnLightsLightIt)
   const glm::dvec3 lit = glm::dvec3(1.2 * 0.5 + 0.5 * 0.04 * 0.5);
   expectNear(middleOf("dull.gltf", dull), lit);
   expectNear(middleOf("dull.gltf", dull, -1), lit);
-  expectNear(middleOf("dull.gltf", dull, 0, { "--light", "point:0,0,1:att=1,0,1" }), lit);
+  expectNear(middleOf("dull.gltf", dull, 0, { "--light", "point:0,0,1:att=1,0,1", "--color-space", "linear" }), lit);
   // The file's own node transform stays under the scene's placement: the square 2 below the
   // light, attenuation 0.2.
   const std::string lower =
@@ -537,8 +538,25 @@ TEST(DataFiles, GltfMaterialsBecomeTheLabs)
   // (1.2 x 0.5) x base + 0.5 x 0.5 x base + emission.
   const std::string metal = gltfSquare(R"({"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1],
     "metallicFactor": 1, "roughnessFactor": 0.5}, "emissiveFactor": [0, 0, 0.3]})");
-  expectNear(middleOf("metal.gltf", metal, 0, { "--light", "dir:0,0,-1:color=0.5,0.5,0.5" }),
+  expectNear(middleOf("metal.gltf", metal, 0, { "--light", "dir:0,0,-1:color=0.5,0.5,0.5", "--color-space", "linear" }),
     0.85 * glm::dvec3(1, 0.5, 0.25) + glm::dvec3(0, 0, 0.3));
+}
+
+// A glTF file alone gets the sRGB look, as glTF viewers show it: its factors stay linear
+// (never decoded), the light's colour is decoded and the sum encoded.
+TEST(DataFiles, AGltfSceneAloneGetsTheSRGBLookWithLinearFactors)
+{
+  const auto decode = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
+  const auto encode = [](double c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1 / 2.4) - 0.055; };
+  const std::string metal = gltfSquare(R"({"pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.1, 0.05, 1],
+    "metallicFactor": 1, "roughnessFactor": 0.5}, "emissiveFactor": [0, 0, 0.03]})");
+  const double light = decode(0.5);
+  const glm::dvec3 linear = (1.2 * light + 0.5 * light) * glm::dvec3(0.2, 0.1, 0.05) + glm::dvec3(0, 0, 0.03);
+  const glm::dvec3 expected(encode(linear.x), encode(linear.y), encode(linear.z));
+  expectNear(middleOf("srgb.gltf", metal, 0, { "--light", "dir:0,0,-1:color=0.5,0.5,0.5" }), expected);
+  // The linear look, the lab's own, uses every value as written.
+  expectNear(middleOf("srgb.gltf", metal, 0, { "--light", "dir:0,0,-1:color=0.5,0.5,0.5", "--color-space", "linear" }),
+    0.85 * glm::dvec3(0.2, 0.1, 0.05) + glm::dvec3(0, 0, 0.03));
 }
 
 TEST(DataFiles, TheLookSetsTheMaterialRepresentationAndColourMapping)

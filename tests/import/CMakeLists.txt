@@ -28,4 +28,9 @@ lablight_add_test_program(test_map_decoding test_map_decoding.cxx)
 target_link_libraries(test_map_decoding PRIVATE LabImportSummary LabHostileImages)
 add_test(NAME test_map_decoding COMMAND test_map_decoding)
 
+# vtkLabSceneImporter's glTF materials under the lab shading, against the CPU reference.
+lablight_add_test_program(test_gltf_materials test_gltf_materials.cxx)
+target_link_libraries(test_gltf_materials PRIVATE LabFeatureScene)
+lablight_add_backend_test(test_gltf_materials)
+
 lablight_sanitize_tests()

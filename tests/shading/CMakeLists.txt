@@ -17,6 +17,7 @@ lablight_add_backend_test(test_attached_shading)
 
 # The conformance suite: VTK's rendering features under the lab's shading, against VTK's own.
 add_library(LabFeatureScene STATIC LabFeatureScene.cxx)
+target_include_directories(LabFeatureScene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}) # the glTF tests (tests/import) use it too
 target_link_libraries(LabFeatureScene PUBLIC LabLightingReference LabTestSupport LabLight::Shading GTest::gtest)
 foreach(suite test_vtk_features test_vtk_passes test_beyond_lab)
   lablight_add_test_program(${suite} ${suite}.cxx)

@@ -3,22 +3,18 @@
 #include "LabError.h"
 #include "LabExitCode.h"
 #include "LabFileChecks.h"
-#include "LabPbrMaterial.h"
 #include "LabScene.h"
 #include "vtkLabOutputWindow.h"
+#include "vtkLabSceneImporter.h"
 
-#include <vtk3DSImporter.h>
 #include <vtkActor.h>
-#include <vtkActorCollection.h>
 #include <vtkAlgorithm.h>
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataSet.h>
 #include <vtkDataSetReader.h>
 #include <vtkExecutive.h>
-#include <vtkGLTFImporter.h>
 #include <vtkLight.h>
-#include <vtkLightCollection.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPLYReader.h>
@@ -27,7 +23,6 @@
 #include <vtkRenderer.h>
 #include <vtkSTLReader.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkVRMLImporter.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLMultiBlockDataReader.h>
 #include <vtkXMLPolyDataReader.h>
@@ -38,6 +33,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <iostream>
 #include <new>
 #include <set>
 
@@ -198,8 +194,7 @@ bool isDataFile(const std::string& path)
 
 bool isImportedScene(const std::string& path)
 {
-  static const std::set<std::string> extensions{ ".gltf", ".glb", ".3ds", ".wrl" };
-  return extensions.count(lowerExtension(path)) > 0;
+  return vtkLabSceneImporter::CanReadFile(path.c_str());
 }
 
 std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path)
@@ -265,82 +260,23 @@ ImportedScene importScene(const std::string& path, vtkRenderer* renderer)
   {
     throw Error(exitcode::badInput, why);
   }
-  const std::string extension = lowerExtension(path);
-  vtkSmartPointer<vtkImporter> importer;
-  if (extension == ".gltf" || extension == ".glb")
+  vtkNew<vtkLabSceneImporter> importer;
+  importer->SetFileName(path.c_str());
+  importer->SetRenderWindow(renderer->GetRenderWindow());
+  importer->Update();
+  if (!importer->GetErrorMessage().empty())
   {
-    auto gltf = vtkSmartPointer<vtkGLTFImporter>::New();
-    gltf->SetFileName(path.c_str());
-    importer = gltf;
+    throw Error(exitcode::badInput, importer->GetErrorMessage());
   }
-  else if (extension == ".3ds")
+  auto* lab = vtkLabOutputWindow::SafeDownCast(vtkOutputWindow::GetInstance());
+  for (const std::string& warning : lab && lab->GetVerbose() ? importer->GetWarnings() : std::vector<std::string>{})
   {
-    auto threeDS = vtkSmartPointer<vtk3DSImporter>::New();
-    threeDS->SetFileName(path.c_str());
-    threeDS->ComputeNormalsOn();
-    importer = threeDS;
+    std::cerr << "lablight: VTK warning: " << warning << "\n";
   }
-  else
+  ImportedScene scene{ importer->GetImportedActors(), importer->GetImportedLights() };
+  for (vtkLight* light : scene.lights)
   {
-    auto vrml = vtkSmartPointer<vtkVRMLImporter>::New();
-    vrml->SetFileName(path.c_str());
-    importer = vrml;
-  }
-  std::set<vtkActor*> before;
-  vtkActorCollection* actors = renderer->GetActors();
-  for (actors->InitTraversal(); vtkActor* actor = actors->GetNextActor();)
-  {
-    before.insert(actor);
-  }
-  const int lights = renderer->GetLights()->GetNumberOfItems();
-  std::string problem;
-  {
-    CapturedErrors errors;
-    importer->SetRenderWindow(renderer->GetRenderWindow());
-    try
-    {
-      importer->Update();
-    }
-    catch (const std::exception& e) // vtkGLTFImporter's JSON parser and allocations throw
-    {
-      problem = e.what();
-    }
-    problem = problem.empty() ? errors.first() : problem;
-  }
-  ImportedScene scene;
-  while (renderer->GetLights()->GetNumberOfItems() > lights)
-  {
-    vtkLight* light = vtkLight::SafeDownCast(renderer->GetLights()->GetItemAsObject(lights));
-    if (extension == ".gltf" || extension == ".glb")
-    {
-      // glTF's lights are at their node's origin, shining down its -z; VTK 9.1 leaves them at
-      // vtkLight's default (0, 0, 1) of the node.
-      light->SetPosition(0, 0, 0);
-      light->SetFocalPoint(0, 0, -1);
-    }
-    scene.lights.emplace_back(light);
     renderer->RemoveLight(light);
-  }
-  std::vector<vtkSmartPointer<vtkActor>>& imported = scene.actors;
-  actors = renderer->GetActors(); // the renderer makes the collection afresh from its props
-  for (actors->InitTraversal(); vtkActor* actor = actors->GetNextActor();)
-  {
-    if (!before.count(actor))
-    {
-      imported.emplace_back(actor);
-    }
-  }
-  if (!problem.empty() || imported.empty())
-  {
-    for (vtkActor* actor : imported)
-    {
-      renderer->RemoveActor(actor);
-    }
-    throw Error(exitcode::badInput, path + ": cannot be imported" + (problem.empty() ? ": no meshes" : ": " + problem));
-  }
-  for (vtkActor* actor : imported)
-  {
-    labMaterialFromPbr(actor);
   }
   return scene;
 }

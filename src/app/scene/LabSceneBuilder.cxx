@@ -43,6 +43,19 @@ vtkSmartPointer<vtkMatrix4x4> placement(const Vec3& position, const Vec3& rotati
   return matrix;
 }
 
+// glTF is made for the sRGB look (its colour textures encoded, its factors linear, the image
+// encoded for display): a scene of glTF files alone gets it unless it or --color-space says.
+bool onlyGltf(const Scene& scene)
+{
+  return !scene.objects.empty() && scene.scatters.empty() &&
+    std::all_of(scene.objects.begin(), scene.objects.end(),
+      [](const ObjectSpec& object)
+      {
+        const std::string extension = lowerExtension(object.model);
+        return extension == ".gltf" || extension == ".glb";
+      });
+}
+
 // One part's geometry, settings and no copy yet: each placement adds one.
 vtkSmartPointer<vtkLabInstancedMapper> instancedMapper(vtkMapper* mapper)
 {
@@ -375,7 +388,7 @@ BuiltScene buildScene(
   built.shadows =
     std::any_of(built.specs.begin(), built.specs.end(), [](const LightParameters& l) { return l.shadows; });
   setShadows(renderer, built.shadows);
-  built.colorSpace = scene.colorSpace.value_or(ColorSpace::Linear);
+  built.colorSpace = scene.colorSpace.value_or(onlyGltf(scene) ? ColorSpace::SRGB : ColorSpace::Linear);
   setLabLook(renderer, { built.model, maps, built.colorSpace });
   for (vtkActor* markerActor : built.markers)
   {

@@ -1,16 +1,13 @@
 #include "LabActorMaker.h"
 
 #include "LabHeightMap.h"
+#include "LabShadingKeys.h"
 #include "LabTangents.h"
 
 #include <vtkActor.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
-#include <vtkInformation.h>
-#include <vtkInformationDoubleKey.h>
-#include <vtkInformationDoubleVectorKey.h>
-#include <vtkInformationKeyLookup.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -47,22 +44,12 @@ const MapSlot mapSlots[] = {
   { "map_d", "alphaTexture", &tinyobj::material_t::alpha_texname, &tinyobj::material_t::alpha_texopt },
 };
 
-// The lab's values that vtkProperty cannot hold, in vtkLabShading's keys. Looked up by name:
-// LabLight::Import does not link LabLight::Shading, which reads them.
+// The lab's values that vtkProperty cannot hold.
 void setLabValues(vtkProperty* property, const tinyobj::material_t& values)
 {
-  constexpr double vtkMaxSpecularPower = 128; // vtkProperty's clamp
-  property->SetSpecularPower(std::min(double(values.shininess), vtkMaxSpecularPower));
-  if (auto* key = vtkInformationDoubleKey::SafeDownCast(vtkInformationKeyLookup::Find("SHININESS", "vtkLabShading")))
-  {
-    property->GetInformation()->Set(key, values.shininess);
-  }
+  lablight::setLabShininess(property, values.shininess);
   const double emission[3] = { values.emission[0], values.emission[1], values.emission[2] };
-  if (auto* key =
-        vtkInformationDoubleVectorKey::SafeDownCast(vtkInformationKeyLookup::Find("EMISSION", "vtkLabShading")))
-  {
-    property->GetInformation()->Set(key, emission, 3);
-  }
+  lablight::setLabEmission(property, emission);
 }
 }
 
