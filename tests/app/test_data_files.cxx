@@ -509,7 +509,8 @@ TEST(DataFiles, AnImportedScenesOwnLightsLightIt)
 {
   // (ambient 0.2, the light's share as the only one, + N.L 1) x colour x intensity x Kd 1.
   const std::string sun = "DirectionalLight { direction 0 0 -1 color 1 0.5 0.25 intensity 0.8 }";
-  expectNear(middleOf("sun.wrl", vrmlSquare(sun)), 1.2 * 0.8 * glm::dvec3(1, 0.5, 0.25));
+  // (A VRML file gets the lab's linear look by default: only glTF alone gets srgb.)
+  expectNear(middleOf("sun.wrl", vrmlSquare(sun), 0, {}), 1.2 * 0.8 * glm::dvec3(1, 0.5, 0.25));
   // Two lights share the lab's ambient: 0.1 each.
   expectNear(middleOf("suns.wrl", vrmlSquare(sun + "\n" + sun)), 2 * 1.1 * 0.8 * glm::dvec3(1, 0.5, 0.25));
   // Lights given replace the file's.

@@ -1,5 +1,6 @@
 """The lablight Python module: an OBJ imported and rendered with the lab shading, and the
-known quad of test_lab_lighting.cxx checked pixel by pixel against the lighting contract.
+known quad of test_lab_lighting.cxx checked pixel by pixel against the lighting contract, drawn
+by VTK and imported from a glTF file.
 
 Run by ctest with the Python of python3-vtk9, PYTHONPATH at the build tree's (or a staged
 install's) lablight package, LABLIGHT_TEST_BACKEND egl or osmesa, and an output folder.
@@ -105,6 +106,38 @@ def shade(p, n, kd, ks, ns, lights, phong):
     return [min(x, 1.0) for x in colour]
 
 
+def expect_quad_matches(test, pixel, kd, ks, ns, eye_lights, phong):
+    """The quad's interior pixels (seen from (0, 0, 5)) against the contract, within 2/255."""
+    t = math.tan(math.radians(VIEW_ANGLE) / 2)
+    sampled, wrong, worst, first_wrong = 0, 0, 0.0, ""
+    for y in range(2, SIZE, 6):
+        for x in range(2, SIZE, 6):
+            ray = [(2 * (x + 0.5) / SIZE - 1) * t, (1 - 2 * (y + 0.5) / SIZE) * t, -1.0]
+            p = [EYE_Z * c for c in ray]  # where the ray meets z_eye = -5
+            if abs(p[0]) > 0.95 or abs(p[1]) > 0.95:
+                continue
+            expected = [255 * c for c in shade(p, [0, 0, 1], kd, ks, ns, eye_lights, phong)]
+            got = pixel(x, y)
+            error = max(abs(g - e) for g, e in zip(got, expected))
+            worst = max(worst, error)
+            sampled += 1
+            if error > TOLERANCE:
+                wrong += 1
+                first_wrong = first_wrong or "pixel (%d, %d): got %s, expected %s" % (x, y, got, expected)
+    test.assertGreaterEqual(sampled, 200, "too few interior pixels sampled")
+    test.assertEqual(wrong, 0, "%d of %d pixels differ by more than %g/255 (worst %g); first %s"
+                     % (wrong, sampled, TOLERANCE, worst, first_wrong))
+
+
+def look_from_the_front(renderer):
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(0, 0, EYE_Z)
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetViewUp(0, 1, 0)
+    camera.SetViewAngle(VIEW_ANGLE)
+    camera.SetClippingRange(0.5, 20.0)
+
+
 class KnownQuad(unittest.TestCase):
     """The quad z = 0, x and y in [-1, 1], seen from (0, 0, 5): eye space is world - (0, 0, 5)."""
 
@@ -133,12 +166,7 @@ class KnownQuad(unittest.TestCase):
         renderer.AddActor(actor)
         for light in lights:
             renderer.AddLight(light)
-        camera = renderer.GetActiveCamera()
-        camera.SetPosition(0, 0, EYE_Z)
-        camera.SetFocalPoint(0, 0, 0)
-        camera.SetViewUp(0, 1, 0)
-        camera.SetViewAngle(VIEW_ANGLE)
-        camera.SetClippingRange(0.5, 20.0)
+        look_from_the_front(renderer)
         # The one-call way: the plain mapper becomes a vtkLabPolyDataMapper.
         self.assertEqual(lablight.vtkLabShading.Apply(renderer, model), 0)
         self.assertIsInstance(actor.GetMapper(), lablight.vtkLabPolyDataMapper)
@@ -148,27 +176,8 @@ class KnownQuad(unittest.TestCase):
 
     def expect_matches_contract(self, kd, ns, lights, model=lablight.vtkLabShading.BlinnPhong):
         pixel = self.render(kd, ns, [light for light, _ in lights], model)
-        eye_lights = [spec for _, spec in lights]
-        t = math.tan(math.radians(VIEW_ANGLE) / 2)
-        sampled, wrong, worst, first_wrong = 0, 0, 0.0, ""
-        for y in range(2, SIZE, 6):
-            for x in range(2, SIZE, 6):
-                ray = [(2 * (x + 0.5) / SIZE - 1) * t, (1 - 2 * (y + 0.5) / SIZE) * t, -1.0]
-                p = [EYE_Z * c for c in ray]  # where the ray meets z_eye = -5
-                if abs(p[0]) > 0.95 or abs(p[1]) > 0.95:
-                    continue
-                expected = [255 * c for c in shade(p, [0, 0, 1], kd, (1, 1, 1), ns, eye_lights,
-                                                   model == lablight.vtkLabShading.Phong)]
-                got = pixel(x, y)
-                error = max(abs(g - e) for g, e in zip(got, expected))
-                worst = max(worst, error)
-                sampled += 1
-                if error > TOLERANCE:
-                    wrong += 1
-                    first_wrong = first_wrong or "pixel (%d, %d): got %s, expected %s" % (x, y, got, expected)
-        self.assertGreaterEqual(sampled, 200, "too few interior pixels sampled")
-        self.assertEqual(wrong, 0, "%d of %d pixels differ by more than %g/255 (worst %g); first %s"
-                         % (wrong, sampled, TOLERANCE, worst, first_wrong))
+        expect_quad_matches(self, pixel, kd, (1, 1, 1), ns, [spec for _, spec in lights],
+                            model == lablight.vtkLabShading.Phong)
 
     @staticmethod
     def lit_directional(direction, colour=(1, 1, 1), ambient=0.2, specular=0.5):
@@ -227,6 +236,52 @@ class ImportedObj(unittest.TestCase):
         writer.Write()
         lit = sum(1 for y in range(0, SIZE, 4) for x in range(0, SIZE, 4) if max(pixel(x, y)) > 20)
         self.assertGreater(lit, 200, "the crate covers too few pixels")
+
+
+# The known quad as a glTF file: base colour 0.2, 0.1, 0.05; metallic 0 and roughness 1 are the
+# lab's Ks 0.04 and Ns 1 (the glTF texture coordinates and normals as glTF writes them).
+QUAD_GLTF = """{"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+ "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.1, 0.05, 1], "metallicFactor": 0,
+   "roughnessFactor": 1}}],
+ "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": 0}]}],
+ "buffers": [{"byteLength": 108, "uri": "data:application/octet-stream;base64,\
+AACAvwAAgL8AAAAAAACAPwAAgL8AAAAAAACAPwAAgD8AAAAAAACAvwAAgD8AAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/\
+AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAACAAMA"}],
+ "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 48},
+   {"buffer": 0, "byteOffset": 96, "byteLength": 12}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [-1, -1, 0], "max": [1, 1, 0]},
+   {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
+   {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}]}"""
+
+
+class ImportedGltf(unittest.TestCase):
+    def test_a_gltf_quad_matches_the_contract(self):
+        path = os.path.join(OUTPUT_DIR, "test_python_quad.gltf")
+        with open(path, "w") as f:
+            f.write(QUAD_GLTF)
+        renderer = vtkRenderer()
+        window = start_window()
+        window.AddRenderer(renderer)
+        importer = lablight.vtkLabSceneImporter()
+        importer.SetFileName(path)
+        importer.SetRenderWindow(window)
+        importer.Update()
+        self.assertEqual(importer.GetErrorMessage(), "")
+        self.assertEqual(renderer.GetActors().GetNumberOfItems(), 1)
+        light = (-0.3, -0.4, -1.0)
+        renderer.AddLight(directional(light, (0.8, 0.8, 0.8)))
+        look_from_the_front(renderer)
+        self.assertEqual(lablight.vtkLabShading.Apply(renderer), 0)
+        pixel = grab(window)[1]
+        expect_quad_matches(self, pixel, (0.2, 0.1, 0.05), (0.04, 0.04, 0.04), 1,
+                            [(light, None, (1, 0, 0), (0.8, 0.8, 0.8), 0.2, 0.5)], False)
+
+    def test_a_missing_file_is_one_line(self):
+        importer = lablight.vtkLabSceneImporter()
+        importer.SetFileName(os.path.join(OUTPUT_DIR, "no-such.glb"))
+        importer.Update()
+        self.assertTrue(importer.GetErrorMessage().endswith("no-such.glb: cannot be imported: no such file"),
+                        importer.GetErrorMessage())
 
 
 if __name__ == "__main__":
