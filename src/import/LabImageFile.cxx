@@ -141,7 +141,7 @@ bool readPngHeader(png_structp png, png_infop info, std::FILE* file)
   return true;
 }
 
-bool setPngTransforms(png_structp png, png_infop info)
+bool setPngTransforms(png_structp png, png_infop info, ColourChannels channels)
 {
   if (setjmp(png_jmpbuf(png)))
   {
@@ -151,9 +151,16 @@ bool setPngTransforms(png_structp png, png_infop info)
   png_set_packing(png);
   png_set_palette_to_rgb(png);
   png_set_expand_gray_1_2_4_to_8(png);
-  if (png_get_valid(png, info, PNG_INFO_tRNS))
+  const bool transparency = png_get_valid(png, info, PNG_INFO_tRNS);
+  if (transparency)
   {
     png_set_tRNS_to_alpha(png);
+  }
+  const png_byte colour = png_get_color_type(png, info);
+  if (channels == ColourChannels::OpaqueAlpha && (colour & PNG_COLOR_MASK_COLOR) &&
+    !(colour & PNG_COLOR_MASK_ALPHA) && !transparency)
+  {
+    png_set_filler(png, 0xff, PNG_FILLER_AFTER);
   }
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
@@ -261,7 +268,7 @@ bool readJpegRows(JpegReader& reader, vtkImageData* image, size_t rowBytes)
   return true;
 }
 
-DecodedImage pngFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels)
+DecodedImage pngFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels, ColourChannels channels)
 {
   DecodedImage result;
   PngErrors errors;
@@ -293,7 +300,7 @@ DecodedImage pngFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPix
   {
     return result;
   }
-  if (!setPngTransforms(reader.png, reader.info))
+  if (!setPngTransforms(reader.png, reader.info, channels))
   {
     return failed();
   }
@@ -322,7 +329,7 @@ DecodedImage pngFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPix
   return result;
 }
 
-DecodedImage jpegFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels)
+DecodedImage jpegFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels, ColourChannels channels)
 {
   DecodedImage result;
   JpegReader reader;
@@ -353,7 +360,8 @@ DecodedImage jpegFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPi
     result.problem = "cannot be read as a JPEG (CMYK is not supported)";
     return result;
   }
-  cinfo.out_color_space = cinfo.jpeg_color_space == JCS_GRAYSCALE ? JCS_GRAYSCALE : JCS_RGB;
+  const J_COLOR_SPACE colour = channels == ColourChannels::OpaqueAlpha ? JCS_EXT_RGBA : JCS_RGB;
+  cinfo.out_color_space = cinfo.jpeg_color_space == JCS_GRAYSCALE ? JCS_GRAYSCALE : colour;
   if (!startJpeg(reader))
   {
     return failed();
@@ -378,7 +386,7 @@ struct StbPixels
   void operator()(stbi_uc* pixels) const { stbi_image_free(pixels); }
 };
 
-DecodedImage stbFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels)
+DecodedImage stbFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels, ColourChannels)
 {
   DecodedImage result;
   int width = 0;
@@ -423,14 +431,15 @@ DecodedImage stbFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPix
   return result;
 }
 
-using Decoder = DecodedImage (*)(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels);
+using Decoder =
+  DecodedImage (*)(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels, ColourChannels channels);
 
-DecodedImage decodeFile(const std::string& path, std::int64_t maxPixels, Decoder decoder)
+DecodedImage decodeFile(const std::string& path, std::int64_t maxPixels, ColourChannels channels, Decoder decoder)
 {
   DecodedImage result;
   std::int64_t fileSize = 0;
   File file = openImage(path, fileSize, result);
-  return file ? decoder(file.get(), fileSize, maxPixels) : result;
+  return file ? decoder(file.get(), fileSize, maxPixels, channels) : result;
 }
 }
 
@@ -458,17 +467,17 @@ ImageFormat sniffImageFormat(const std::string& path)
   return ImageFormat::Other;
 }
 
-DecodedImage decodePng(const std::string& path, std::int64_t maxPixels)
+DecodedImage decodePng(const std::string& path, std::int64_t maxPixels, ColourChannels channels)
 {
-  return decodeFile(path, maxPixels, pngFrom);
+  return decodeFile(path, maxPixels, channels, pngFrom);
 }
 
-DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels)
+DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels, ColourChannels channels)
 {
-  return decodeFile(path, maxPixels, jpegFrom);
+  return decodeFile(path, maxPixels, channels, jpegFrom);
 }
 DecodedImage decodeOther(const std::string& path, std::int64_t maxPixels)
 {
-  return decodeFile(path, maxPixels, stbFrom);
+  return decodeFile(path, maxPixels, ColourChannels::AsStored, stbFrom);
 }
 }

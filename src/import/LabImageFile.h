@@ -37,10 +37,22 @@ struct DecodedImage
                          // than the file can hold is a problem too, but not this)
 };
 
+/// Colour pixels as the file stores them, or RGB given an opaque alpha. Maps are decoded
+/// with the alpha: llvmpipe compiles the shaders that build a texture's mipmaps for each
+/// format it meets, and RGB beside RGBA maps would cost a second set (Sterngarten's JPEG and
+/// PNG maps: 14 of 46 LLVM compiles). Grey stays grey.
+enum class ColourChannels
+{
+  AsStored,
+  OpaqueAlpha
+};
+
 /// Decodes a PNG (16-bit channels become 8, palettes RGB, transparency alpha).
-LABLIGHTIMPORT_EXPORT DecodedImage decodePng(const std::string& path, std::int64_t maxPixels);
+LABLIGHTIMPORT_EXPORT DecodedImage decodePng(
+  const std::string& path, std::int64_t maxPixels, ColourChannels channels = ColourChannels::AsStored);
 /// Decodes a baseline or grey JPEG; a truncated one is a problem, not a grey-padded image.
-LABLIGHTIMPORT_EXPORT DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels);
+LABLIGHTIMPORT_EXPORT DecodedImage decodeJpeg(
+  const std::string& path, std::int64_t maxPixels, ColourChannels channels = ColourChannels::AsStored);
 /// Decodes BMP, TGA, PNM, HDR (tone-mapped to 8 bits), GIF (its first frame) or PSD.
 LABLIGHTIMPORT_EXPORT DecodedImage decodeOther(const std::string& path, std::int64_t maxPixels);
 }

@@ -2,6 +2,7 @@
 // leave the texture root. Each is one warning naming the material and the map, the
 // material keeps its colours, and nothing crashes (VTK's own readers died on all of them).
 #include "LabHostileImages.h"
+#include "LabImageFile.h"
 #include "LabImportSummary.h"
 
 #include <vtkBMPWriter.h>
@@ -112,11 +113,14 @@ TEST_F(MapDecoding, CorruptPngsAreOneWarningEachAndTheMaterialKeepsItsColours)
     labtest::propertyOf(importer, 0)->GetTexture("diffuseTexture")->GetInputDataObject(0, 0));
   ASSERT_NE(image, nullptr);
   EXPECT_EQ(image->GetDimensions()[0], 64);
-  EXPECT_EQ(image->GetNumberOfScalarComponents(), 3);
+  EXPECT_EQ(image->GetNumberOfScalarComponents(), 4) << "an RGB map is given an opaque alpha";
   // Row 0 of the file is the top: VTK's last row. Its green is 60 + x, its blue 40 + y.
   EXPECT_EQ(*static_cast<unsigned char*>(image->GetScalarPointer(5, 63, 0)), 200);
   EXPECT_EQ(static_cast<unsigned char*>(image->GetScalarPointer(5, 63, 0))[1], 65);
   EXPECT_EQ(static_cast<unsigned char*>(image->GetScalarPointer(5, 63, 0))[2], 40);
+  EXPECT_EQ(static_cast<unsigned char*>(image->GetScalarPointer(5, 63, 0))[3], 255);
+  EXPECT_EQ(lablight::decodePng(this->path("good.png"), 4096).image->GetNumberOfScalarComponents(), 3)
+    << "as stored, for what is not a map";
 }
 
 TEST_F(MapDecoding, TruncatedJpegIsOneWarningAndAWholeOneLoads)
@@ -129,6 +133,11 @@ TEST_F(MapDecoding, TruncatedJpegIsOneWarningAndAWholeOneLoads)
     (std::vector<std::string>{ refused(1, "cut.jpg", "cannot be read as a JPEG (Premature end of JPEG file)") }));
   EXPECT_TRUE(hasMap(importer, 0));
   EXPECT_FALSE(hasMap(importer, 1));
+  auto* whole = vtkImageData::SafeDownCast(
+    labtest::propertyOf(importer, 0)->GetTexture("diffuseTexture")->GetInputDataObject(0, 0));
+  ASSERT_NE(whole, nullptr);
+  ASSERT_EQ(whole->GetNumberOfScalarComponents(), 4) << "a colour JPEG map is given an opaque alpha";
+  EXPECT_EQ(static_cast<unsigned char*>(whole->GetScalarPointer(3, 7, 0))[3], 255);
 }
 
 TEST_F(MapDecoding, TextureBombsAreRefusedBeforeDecoding)

@@ -81,9 +81,9 @@ DecodedImage readImage(const std::string& file, std::int64_t maxPixels)
   switch (sniffImageFormat(file))
   {
     case ImageFormat::Png:
-      return decodePng(file, maxPixels);
+      return decodePng(file, maxPixels, ColourChannels::OpaqueAlpha);
     case ImageFormat::Jpeg:
-      return decodeJpeg(file, maxPixels);
+      return decodeJpeg(file, maxPixels, ColourChannels::OpaqueAlpha);
     case ImageFormat::Tiff:
       return readWithVtk(file, maxPixels);
     case ImageFormat::Other:
