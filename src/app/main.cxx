@@ -25,9 +25,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
+
+#ifdef __SANITIZE_ADDRESS__
+#include <sanitizer/lsan_interface.h>
+#endif
 
 using namespace lablight;
 
@@ -85,6 +90,20 @@ Progress loadProgress(bool quiet)
       std::fprintf(stderr, "\rlablight: loading %zu/%zu models%s", placed, total, done ? "\n" : "");
     }
   };
+}
+
+// Ends a render to a file once its PNG is written and closed, its lines printed: the
+// scene, the window, its GL context and LLVM's compiled shaders are not torn down (40 ms of
+// 0.7 s on Stellarium's Sterngarten). The sanitizers' leak check still runs first.
+[[noreturn]] void endWritten(int code)
+{
+#ifdef __SANITIZE_ADDRESS__
+  __lsan_do_leak_check();
+#endif
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
 }
 
 // Throws Error with the line of an output that cannot be written.
@@ -257,6 +276,10 @@ int run(int argc, char** argv, WindowCache* windows = nullptr)
     if (code == exitcode::done && options.verbose)
     {
       std::cerr << "lablight: rendered on " << backendName(start.backend) << "\n";
+    }
+    if (!windows)
+    {
+      endWritten(code);
     }
     return code;
   }
