@@ -112,10 +112,11 @@ def whole(folder, path):
         rounds.setdefault(tool, []).append((float(wall), float(user) + float(system), float(kib) / 1024))
     medians = {tool: [statistics.median(r[i] for r in rs) for i in range(3)] for tool, rs in rounds.items()}
     rows = [f"| {tool} | {w:.2f} s | {c:.2f} s | {m:.0f} MiB | {len(rounds[tool])} |" for tool, (w, c, m) in medians.items()]
-    tools = list(medians)
-    if len(tools) == 2:
-        a, b = (medians[t] for t in tools)
-        rows.append(f"| {tools[0]} / {tools[1]} | {a[0] / b[0]:.2f}x | {a[1] / b[1]:.2f}x | {a[2] / b[2]:.2f}x | |")
+    *tools, other = list(medians)
+    b = medians[other]
+    for tool in tools:  # each against the last (F3D)
+        a = medians[tool]
+        rows.append(f"| {tool} / {other} | {a[0] / b[0]:.2f}x | {a[1] / b[1]:.2f}x | {a[2] / b[2]:.2f}x | |")
     return rows
 
 
