@@ -161,7 +161,7 @@ bool readPngHeader(png_structp png, png_infop info, std::FILE* file)
   return true;
 }
 
-bool setPngTransforms(png_structp png, png_infop info)
+bool setPngTransforms(png_structp png, png_infop info, ColourChannels channels)
 {
   if (setjmp(png_jmpbuf(png)))
   {
@@ -171,9 +171,16 @@ bool setPngTransforms(png_structp png, png_infop info)
   png_set_packing(png);
   png_set_palette_to_rgb(png);
   png_set_expand_gray_1_2_4_to_8(png);
-  if (png_get_valid(png, info, PNG_INFO_tRNS))
+  const bool transparency = png_get_valid(png, info, PNG_INFO_tRNS);
+  if (transparency)
   {
     png_set_tRNS_to_alpha(png);
+  }
+  const png_byte colour = png_get_color_type(png, info);
+  if (channels == ColourChannels::OpaqueAlpha && (colour & PNG_COLOR_MASK_COLOR) &&
+    !(colour & PNG_COLOR_MASK_ALPHA) && !transparency)
+  {
+    png_set_filler(png, 0xff, PNG_FILLER_AFTER);
   }
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
@@ -281,7 +288,7 @@ bool readJpegRows(JpegReader& reader, vtkImageData* image, size_t rowBytes)
   return true;
 }
 
-DecodedImage pngFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels)
+DecodedImage pngFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels, ColourChannels channels)
 {
   DecodedImage result;
   PngErrors errors;
@@ -313,7 +320,7 @@ DecodedImage pngFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPix
   {
     return result;
   }
-  if (!setPngTransforms(reader.png, reader.info))
+  if (!setPngTransforms(reader.png, reader.info, channels))
   {
     return failed();
   }
@@ -342,7 +349,7 @@ DecodedImage pngFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPix
   return result;
 }
 
-DecodedImage jpegFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels)
+DecodedImage jpegFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels, ColourChannels channels)
 {
   DecodedImage result;
   JpegReader reader;
@@ -373,7 +380,8 @@ DecodedImage jpegFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPi
     result.problem = "cannot be read as a JPEG (CMYK is not supported)";
     return result;
   }
-  cinfo.out_color_space = cinfo.jpeg_color_space == JCS_GRAYSCALE ? JCS_GRAYSCALE : JCS_RGB;
+  const J_COLOR_SPACE colour = channels == ColourChannels::OpaqueAlpha ? JCS_EXT_RGBA : JCS_RGB;
+  cinfo.out_color_space = cinfo.jpeg_color_space == JCS_GRAYSCALE ? JCS_GRAYSCALE : colour;
   if (!startJpeg(reader))
   {
     return failed();
@@ -398,7 +406,7 @@ struct StbPixels
   void operator()(stbi_uc* pixels) const { stbi_image_free(pixels); }
 };
 
-DecodedImage stbFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels)
+DecodedImage stbFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels, ColourChannels)
 {
   DecodedImage result;
   int width = 0;
@@ -443,14 +451,15 @@ DecodedImage stbFrom(std::FILE* file, std::int64_t fileSize, std::int64_t maxPix
   return result;
 }
 
-using Decoder = DecodedImage (*)(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels);
+using Decoder =
+  DecodedImage (*)(std::FILE* file, std::int64_t fileSize, std::int64_t maxPixels, ColourChannels channels);
 
-DecodedImage decodeFile(File opened, std::int64_t maxPixels, Decoder decoder)
+DecodedImage decodeFile(File opened, std::int64_t maxPixels, ColourChannels channels, Decoder decoder)
 {
   DecodedImage result;
   std::int64_t fileSize = 0;
   File file = checkImage(std::move(opened), fileSize, result);
-  return file ? decoder(file.get(), fileSize, maxPixels) : result;
+  return file ? decoder(file.get(), fileSize, maxPixels, channels) : result;
 }
 
 File openPath(const std::string& path)
@@ -488,33 +497,33 @@ ImageFormat sniffImageFormat(int descriptor)
   return ImageFormat::Other;
 }
 
-DecodedImage decodePng(const std::string& path, std::int64_t maxPixels)
+DecodedImage decodePng(const std::string& path, std::int64_t maxPixels, ColourChannels channels)
 {
-  return decodeFile(openPath(path), maxPixels, pngFrom);
+  return decodeFile(openPath(path), maxPixels, channels, pngFrom);
 }
 
-DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels)
+DecodedImage decodeJpeg(const std::string& path, std::int64_t maxPixels, ColourChannels channels)
 {
-  return decodeFile(openPath(path), maxPixels, jpegFrom);
+  return decodeFile(openPath(path), maxPixels, channels, jpegFrom);
 }
 
 DecodedImage decodeOther(const std::string& path, std::int64_t maxPixels)
 {
-  return decodeFile(openPath(path), maxPixels, stbFrom);
+  return decodeFile(openPath(path), maxPixels, ColourChannels::AsStored, stbFrom);
 }
 
-DecodedImage decodePng(int descriptor, std::int64_t maxPixels)
+DecodedImage decodePng(int descriptor, std::int64_t maxPixels, ColourChannels channels)
 {
-  return decodeFile(streamFrom(descriptor), maxPixels, pngFrom);
+  return decodeFile(streamFrom(descriptor), maxPixels, channels, pngFrom);
 }
 
-DecodedImage decodeJpeg(int descriptor, std::int64_t maxPixels)
+DecodedImage decodeJpeg(int descriptor, std::int64_t maxPixels, ColourChannels channels)
 {
-  return decodeFile(streamFrom(descriptor), maxPixels, jpegFrom);
+  return decodeFile(streamFrom(descriptor), maxPixels, channels, jpegFrom);
 }
 
 DecodedImage decodeOther(int descriptor, std::int64_t maxPixels)
 {
-  return decodeFile(streamFrom(descriptor), maxPixels, stbFrom);
+  return decodeFile(streamFrom(descriptor), maxPixels, ColourChannels::AsStored, stbFrom);
 }
 }

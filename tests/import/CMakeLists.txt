@@ -46,4 +46,9 @@ target_include_directories(test_texture_root PRIVATE ${PROJECT_SOURCE_DIR}/src/i
 target_link_libraries(test_texture_root PRIVATE LabImportSummary LabHostileImages)
 add_test(NAME test_texture_root COMMAND test_texture_root)
 
+# vtkLabSceneImporter's glTF materials under the lab shading, against the CPU reference.
+lablight_add_test_program(test_gltf_materials test_gltf_materials.cxx)
+target_link_libraries(test_gltf_materials PRIVATE LabFeatureScene)
+lablight_add_backend_test(test_gltf_materials)
+
 lablight_sanitize_tests()

@@ -90,9 +90,9 @@ DecodedImage readImage(int descriptor, std::int64_t maxPixels)
   switch (sniffImageFormat(descriptor))
   {
     case ImageFormat::Png:
-      return decodePng(descriptor, maxPixels);
+      return decodePng(descriptor, maxPixels, ColourChannels::OpaqueAlpha);
     case ImageFormat::Jpeg:
-      return decodeJpeg(descriptor, maxPixels);
+      return decodeJpeg(descriptor, maxPixels, ColourChannels::OpaqueAlpha);
     case ImageFormat::Tiff:
       return readWithVtk("/proc/self/fd/" + std::to_string(descriptor), maxPixels);
     case ImageFormat::Other:
