@@ -30,6 +30,8 @@ find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 # Polygons of more than 4096 corners are triangulated by CGAL's constrained Delaunay
 # triangulation (header-only here; it brings GMP).
+# CGAL's package declares BUILD_TESTING off when it is found first: ours is on by default.
+option(BUILD_TESTING "Build the testing tree." ON)
 find_package(CGAL 5 REQUIRED)
 # Textures and baselines are decoded with libpng and libjpeg-turbo directly (VTK's readers
 # let libpng's longjmp kill the process on a corrupt file): the same libraries VTK links.
