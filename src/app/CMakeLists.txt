@@ -41,10 +41,11 @@ add_library(LabLightApp STATIC
 target_include_directories(LabLightApp PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_SOURCE_DIR}/scene
   ${CMAKE_CURRENT_SOURCE_DIR}/output ${CMAKE_CURRENT_SOURCE_DIR}/viewer ${CMAKE_CURRENT_SOURCE_DIR}/batch)
-# Baselines are read with the import module's safe PNG decoder (LabImageFile.h).
+# Baselines are read with the import module's safe PNG decoder (LabImageFile.h); renders are
+# written with libpng (LabRender.cxx).
 target_link_libraries(LabLightApp
   PUBLIC LabLight::Import LabLight::Shading LabLight::Context ${VTK_LIBRARIES}
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json PNG::PNG)
 target_compile_definitions(LabLightApp PRIVATE LABLIGHT_VERSION="${PROJECT_VERSION}")
 
 add_executable(lablight main.cxx)

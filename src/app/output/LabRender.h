@@ -31,7 +31,8 @@ public:
   PngOutput& operator=(const PngOutput&) = delete;
 
   std::string reserve();
-  /// Writes the image and puts it in place of the target; returns an error line.
+  /// Writes the image (8-bit RGB, as snapshot gives) and puts it in place of the target;
+  /// returns an error line.
   std::string write(vtkImageData* image);
   /// Writes these bytes as write does an image's.
   std::string writeBytes(const unsigned char* data, size_t size);
