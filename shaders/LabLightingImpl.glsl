@@ -95,7 +95,7 @@
   }
   vec3 labColour = (labTerms.ambient + labTerms.diffuse) * labBase + labTerms.specular * labSpec + labGlow;
 #ifdef LAB_EDGE_COLOUR
-  labColour = mix(labColour, edgeColor, emix); // VTK's edge code: its edge colour, unlit
+  labColour = mix(labColour, edgeColor, LAB_EDGE_MIX); // VTK's edge code: its edge colour, unlit
 #endif
   // VTK's own convention for selections and vertices (ambient 1, diffuse 0): its colour stays.
   bool labOverlay = ambientIntensity == 1.0 && diffuseIntensity == 0.0;

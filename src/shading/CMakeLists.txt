@@ -20,6 +20,7 @@ vtk_module_add_module(LabLight::Shading
     vtkLabPolyDataMapper.cxx
     vtkLabShading.cxx
     private/LabLightRig.cxx
+    private/LabReplacementChecks.cxx
     private/LabShaderCode.cxx
     private/LabShadowBaking.cxx
     private/LabShadowFrusta.cxx

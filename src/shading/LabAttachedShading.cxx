@@ -30,8 +30,12 @@
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
 #include <vtkUniforms.h>
 #include <vtkWeakPointer.h>
+
+#include <map>
 
 namespace
 {
@@ -110,7 +114,7 @@ private:
     settings.colorSpace = this->Look.colorSpace;
     settings.maps = this->Look.maps ? this->Maps() : lablight::LabMaps{};
     settings.declareUniforms = false;
-    const std::string declarations = lablight::lightingDeclarations(settings, rig);
+    const lablight::Replacement declarations = lablight::declarationsReplacement(settings, rig);
     std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);
     for (const auto& r : lablight::gridSamplerDeclarations())
     {
@@ -126,18 +130,41 @@ private:
     }
     this->Declarations = declarations;
     this->Replacements = replacements;
+    this->Checked.clear();
     auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(this->Actor->GetShaderProperty());
     shaders->ClearAllFragmentShaderReplacements();
     // Before VTK's own replacements, which keep the tag; the rest once VTK has written its shader.
-    shaders->AddFragmentShaderReplacement("//VTK::Light::Dec", true, declarations, false);
+    shaders->AddFragmentShaderReplacement(declarations.vtkText, true, declarations.code, false);
     for (const auto& r : replacements)
     {
-      shaders->AddFragmentShaderReplacement(r.first, false, r.second, false);
+      shaders->AddFragmentShaderReplacement(r.vtkText, false, r.code, false);
     }
   }
 
-  std::string Declarations;
+public:
+  // VTK made the replacements: each program the mapper draws with is checked once, as VTK
+  // compiled it (vtkCompositePolyDataMapper2 passes its helpers' programs on; vtkGlyph3DMapper's
+  // do not).
+  void Check(vtkShaderProgram* program)
+  {
+    auto& checked = this->Checked[program];
+    if (checked.GetPointer() == program || !program->GetFragmentShader())
+    {
+      return;
+    }
+    checked = program;
+    std::vector<lablight::Replacement> all = this->Replacements;
+    all.push_back(this->Declarations);
+    vtkShader* geometry = program->GetGeometryShader();
+    lablight::checkReplacements(program->GetFragmentShader()->GetSource(),
+      lablight::asCompiled(all, geometry && !geometry->GetSource().empty()));
+  }
+
+private:
+  lablight::Replacement Declarations;
   std::vector<lablight::Replacement> Replacements;
+  // A program's entry is null once it is deleted: a program made again at its address is checked.
+  std::map<vtkShaderProgram*, vtkWeakPointer<vtkShaderProgram>> Checked;
   bool HasShadows = false;
 };
 
@@ -184,6 +211,11 @@ bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model
   shadows->SetCallback(
     [](vtkObject*, unsigned long, void* shading, void*) { static_cast<AttachedShading*>(shading)->SetShadowUniforms(); });
   renderer->AddObserver(vtkCommand::StartEvent, shadows, -1.0);
+  vtkNew<vtkCallbackCommand> check;
+  check->SetClientData(shading.Get());
+  check->SetCallback([](vtkObject*, unsigned long, void* shading, void* program)
+    { static_cast<AttachedShading*>(shading)->Check(static_cast<vtkShaderProgram*>(program)); });
+  actor->GetMapper()->AddObserver(vtkCommand::UpdateShaderEvent, check);
   keys->Set(vtkLabShading::ATTACHED_SHADING(), shading);
   return true;
 }

@@ -127,9 +127,10 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
 {
   const lablight::LightRig& rig = this->Internals->Rig;
   const lablight::LabMaps maps = this->MapsOf(actor);
+  const lablight::Replacement declarations =
+    lablight::declarationsReplacement({ this->ShadingModel, this->ColorSpace, maps, true }, rig);
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  vtkShaderProgram::Substitute(
-    fs, "//VTK::Light::Dec", lablight::lightingDeclarations({ this->ShadingModel, this->ColorSpace, maps, true }, rig));
+  vtkShaderProgram::Substitute(fs, declarations.vtkText, declarations.code);
   shaders[vtkShader::Fragment]->SetSource(fs);
 
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
@@ -141,6 +142,8 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
     replacements.push_back(lablight::noLightReplacement(maps));
   }
   this->Internals->Primitives[this->LastBoundBO].Lit = lablight::replaceInShader(fs, replacements);
+  replacements.push_back(declarations);
+  lablight::checkReplacements(fs, replacements);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
 

@@ -36,4 +36,14 @@ target_link_libraries(test_shadows PRIVATE LabFeatureScene)
 target_include_directories(test_shadows PRIVATE ${PROJECT_SOURCE_DIR}/src/shading/private)
 lablight_add_backend_test(test_shadows)
 
+# Every shader variant the conformance suite and the shadows draw, each replacement checked
+# (on one backend: the shaders are VTK's, whatever the backend).
+lablight_add_test_program(test_replacements test_replacements.cxx test_vtk_features.cxx test_vtk_passes.cxx
+  test_beyond_lab.cxx test_attached_shading.cxx test_shadows.cxx)
+target_link_libraries(test_replacements PRIVATE LabFeatureScene)
+target_include_directories(test_replacements PRIVATE ${PROJECT_SOURCE_DIR}/src/shading/private)
+add_test(NAME test_replacements.egl COMMAND test_replacements)
+set_tests_properties(test_replacements.egl PROPERTIES
+  ENVIRONMENT "LABLIGHT_TEST_BACKEND=egl" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+
 lablight_sanitize_tests()

@@ -2,6 +2,8 @@
 # lighting contract, a checker texture, and summaries of imports.
 add_library(LabTestSupport STATIC LabTestSupport.cxx LabProcess.cxx)
 target_include_directories(LabTestSupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Its check that no shader replacement missed reads the shading's private counts.
+target_include_directories(LabTestSupport PRIVATE ${PROJECT_SOURCE_DIR}/src/shading/private)
 # PNGs are read with the import module's safe decoder (LabImageFile.h), as lablight reads them.
 target_link_libraries(LabTestSupport PUBLIC
   LabLight::Import LabLight::Shading LabLight::Context ${VTK_LIBRARIES} GTest::gtest GTest::gtest_main)

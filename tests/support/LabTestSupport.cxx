@@ -1,6 +1,7 @@
 #include "LabTestSupport.h"
 
 #include "LabImageFile.h"
+#include "LabReplacementChecks.h"
 #include "LabSnapshot.h"
 
 #include <vtkImageData.h>
@@ -14,6 +15,23 @@
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+
+namespace
+{
+// A shader replacement of the lab's that missed the text of VTK's it replaces, in any test of
+// the program, fails the program (LabReplacementChecks.h; at run time it is a warning).
+class NoReplacementMissed : public testing::Environment
+{
+  void TearDown() override
+  {
+    for (const auto& [feature, count] : lablight::replacementCounts())
+    {
+      EXPECT_EQ(count.missed, 0) << "shaders lost " << feature << ": the lab's replacement missed VTK's text";
+    }
+  }
+};
+const testing::Environment* const noReplacementMissed = testing::AddGlobalTestEnvironment(new NoReplacementMissed);
+}
 
 namespace labtest
 {

@@ -13,6 +13,7 @@
 #include <vtkShaderProgram.h>
 #include <vtkTexture.h>
 #include <vtkTransform.h>
+#include <vtkVersionMacros.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,13 +22,37 @@ namespace lablight
 {
 namespace
 {
-// The texts of VTK 9.1's vtkOpenGLPolyDataMapper and vtkShadowMapPass that the lab hooks;
-// tests/shading/test_vtk_features.cxx fails if a VTK version writes them otherwise.
+// The texts of VTK's vtkOpenGLPolyDataMapper, vtkShadowMapPass and vtkLightingMapPass that the
+// lab replaces, each with the text of VTK's that says a shader has its feature
+// (LabReplacementChecks.h). VTK 9.1 and 9.3 write them alike but for the edges.
 const char* const vtkLitColour = "gl_FragData[0] = vec4(ambientColor + diffuse + specular, opacity);";
+const char* const vtkLitSignal = "vec3 specular = "; // VTK's lit code, but PBR's
 const char* const vtkUnlitColourLine = "gl_FragData[0] = vec4(ambientColor + diffuseColor, opacity);";
 const char* const vtkTextureMultiply = "gl_FragData[0] = gl_FragData[0] * tcolor;";
+const char* const vtkTextureSignal = "vec4 tcolor = ";
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+// VTK 9.3 weighs the edge colour by the property's edge opacity.
+const char* const vtkEdgeColour = "ambientColor = mix( ambientColor, edgeColor, emix * edgeOpacity);";
+const char* const vtkEdgeMix = "(emix * edgeOpacity)";
+#else
 const char* const vtkEdgeColour = "ambientColor = mix( ambientColor, edgeColor, emix);";
+const char* const vtkEdgeMix = "emix";
+#endif
+const char* const vtkEdgeSignal = "uniform vec3 edgeColor;";
 const char* const vtkLuminance = "gl_FragData[0] = vec4(ambientY, diffuse.x, specular.x, 1.0);";
+const char* const vtkLuminanceSignal = "float ambientY";
+const char* const vtkShadowSignal = "calcShadow(";
+
+// What each replacement gives: what a shader loses where it misses.
+const char* const declarationsFeature = "the lab's lighting code";
+const char* const litFeature = "the lab's lighting";
+const char* const unlitFeature = "the lab's colour where no light is on";
+const char* const textureFeature = "textures lit once, not twice";
+const char* const edgeFeature = "edge colours";
+const char* const luminanceFeature = "the lighting-map pass's luminance";
+const char* const vtkShadowFeature = "VTK's shadow-map pass's shadows";
+const char* const gridFeature = "the light grid's point lights";
+const char* const shadowAtlasFeature = "the lab's shadows";
 
 std::string shadowFactor(int slot)
 {
@@ -110,6 +135,11 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
   return code + LabLightingDec + "//VTK::Light::Dec\n";
 }
 
+Replacement declarationsReplacement(const LabCodeSettings& settings, const LightRig& rig)
+{
+  return { declarationsFeature, "", "//VTK::Light::Dec", lightingDeclarations(settings, rig) };
+}
+
 std::vector<Replacement> labReplacements(const LightRig& rig)
 {
   // Each directional and spot light's share from the shadow-map pass, where it made one.
@@ -124,19 +154,21 @@ std::vector<Replacement> labReplacements(const LightRig& rig)
       const std::string light = std::string(array) + "[" + std::to_string(i) + "]";
       implementation +=
         "  " + light + " = 1.0;\n#ifdef LAB_SHADOW_" + slot + "\n  " + light + " = factor" + slot + ".r;\n#endif\n";
-      replacements.emplace_back(
-        shadowFactor(slots[i]), "\n#define LAB_SHADOW_" + slot + " 1\n" + shadowFactor(slots[i]));
+      replacements.push_back({ vtkShadowFeature, vtkShadowSignal, shadowFactor(slots[i]),
+        "\n#define LAB_SHADOW_" + slot + " 1\n" + shadowFactor(slots[i]) });
     }
   };
   shadowed("labDirLit", rig.directionalSlots);
   shadowed("labSpotLit", rig.spotSlots);
-  replacements.emplace_back(vtkLitColour, implementation + LabLightingImpl);
-  replacements.emplace_back(vtkTextureMultiply, std::string("\n#ifndef LAB_LIT\n") + vtkTextureMultiply + "\n#endif\n");
-  replacements.emplace_back(vtkEdgeColour, std::string(vtkEdgeColour) + "\n#define LAB_EDGE_COLOUR 1\n");
+  replacements.push_back({ litFeature, vtkLitSignal, vtkLitColour, implementation + LabLightingImpl });
+  replacements.push_back({ textureFeature, vtkTextureSignal, vtkTextureMultiply,
+    std::string("\n#ifndef LAB_LIT\n") + vtkTextureMultiply + "\n#endif\n" });
+  replacements.push_back({ edgeFeature, vtkEdgeSignal, vtkEdgeColour,
+    std::string(vtkEdgeColour) + "\n#define LAB_EDGE_COLOUR 1\n#define LAB_EDGE_MIX " + vtkEdgeMix + "\n" });
   // vtkLightingMapPass's luminance: the lights' ambient (its luminance), diffuse and specular sums.
-  replacements.emplace_back(vtkLuminance,
+  replacements.push_back({ luminanceFeature, vtkLuminanceSignal, vtkLuminance,
     "gl_FragData[0] = vec4(dot(vec3(0.2126, 0.7152, 0.0722), labTerms.ambient), labTerms.diffuse.x, "
-    "labTerms.specular.x, 1.0);");
+    "labTerms.specular.x, 1.0);" });
   return replacements;
 }
 
@@ -145,9 +177,11 @@ std::vector<Replacement> gridSamplerDeclarations()
   std::vector<Replacement> replacements;
   for (const char* name : { "labPointLights", "labTileLists", "labTileIndices" })
   {
-    replacements.emplace_back(std::string("uniform int ") + name + ";", std::string("uniform sampler2D ") + name + ";");
+    replacements.push_back({ gridFeature, "", std::string("uniform int ") + name + ";",
+      std::string("uniform sampler2D ") + name + ";" });
   }
-  replacements.emplace_back("uniform int labShadowAtlas;", "uniform sampler2DShadow labShadowAtlas;");
+  replacements.push_back(
+    { shadowAtlasFeature, "", "uniform int labShadowAtlas;", "uniform sampler2DShadow labShadowAtlas;" });
   return replacements;
 }
 
@@ -159,10 +193,16 @@ Replacement noLightReplacement(const LabMaps& maps)
   {
     glow += " * labDecode(texture(LAB_EMISSIVE_MAP, labMapCoordinate(labEmissiveTransform, tcoordVCVSOutput)).rgb)";
   }
-  return { vtkUnlitColourLine,
+  return { unlitFeature, "", vtkUnlitColourLine,
     "gl_FragData[0] = ambientIntensity == 1.0 && diffuseIntensity == 0.0 ? vec4(ambientColor, opacity) : "
     "vec4(labEncode(min(" +
       glow + ", vec3(1.0))), opacity);" };
+}
+
+std::vector<std::string> replacementFeatures()
+{
+  return { declarationsFeature, litFeature, unlitFeature, textureFeature, edgeFeature, luminanceFeature,
+    vtkShadowFeature, gridFeature, shadowAtlasFeature };
 }
 
 bool replaceInShader(std::string& source, const std::vector<Replacement>& replacements)
@@ -170,8 +210,8 @@ bool replaceInShader(std::string& source, const std::vector<Replacement>& replac
   bool lab = false;
   for (const auto& r : replacements)
   {
-    const bool colour = r.first == vtkLitColour || r.first == vtkUnlitColourLine;
-    lab = vtkShaderProgram::Substitute(source, r.first, r.second, false) && colour ? true : lab;
+    const bool colour = r.feature == litFeature || r.feature == unlitFeature;
+    lab = vtkShaderProgram::Substitute(source, r.vtkText, r.code, false) && colour ? true : lab;
   }
   return lab;
 }

@@ -9,13 +9,13 @@
 
 #include "LabColorSpace.h"
 #include "LabLightRig.h"
+#include "LabReplacementChecks.h"
 #include "LabShadingModel.h"
 #include "vtkLabLightGrid.h"
 #include "vtkLabShadowMaps.h"
 
 #include <array>
 #include <string>
-#include <utility>
 #include <vector>
 
 class vtkActor;
@@ -57,9 +57,8 @@ struct LabCodeSettings
 /// maxUnrolledPointLights point lights are read from the light grid's textures), the
 /// settings, and the functions.
 std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig& rig);
-
-/// A piece of VTK's finished fragment shader and what the lab puts in its place.
-using Replacement = std::pair<std::string, std::string>;
+/// Those declarations as the replacement of VTK's //VTK::Light::Dec, made before VTK's own.
+Replacement declarationsReplacement(const LabCodeSettings& settings, const LightRig& rig);
 
 /// The replacements that make VTK's finished fragment shader the lab's: VTK's lit colour
 /// becomes the lab's, its texture multiply is skipped where the lab lit, and its edge code
@@ -73,6 +72,9 @@ std::vector<Replacement> gridSamplerDeclarations();
 /// is per light), but for VTK's selections and vertices (ambient 1, diffuse 0), which keep
 /// VTK's colour.
 Replacement noLightReplacement(const LabMaps& maps);
+
+/// The features of every replacement above (Replacement::feature).
+std::vector<std::string> replacementFeatures();
 
 /// Makes each replacement in a shader's source; returns whether the lab's colour went in.
 bool replaceInShader(std::string& source, const std::vector<Replacement>& replacements);
