@@ -7,10 +7,9 @@ vtk_module_add_module(LabLight::Context
     vtkLabEGLRenderWindow.cxx
     vtkLabHeadlessRenderWindow.cxx
     vtkLabOSMesaRenderWindow.cxx
-    private/LabGlewWithoutGlx.cxx
     private/LabOSMesaProcAddress.cxx
   HEADERS vtkLabEGLRenderWindow.h vtkLabHeadlessRenderWindow.h vtkLabOSMesaRenderWindow.h
   NOWRAP_HEADERS LabAntiAliasing.h LabBackend.h LabOSMesa.h LabSnapshot.h)
-# The interpositions of GLEW's and GLX's entry points (private/) are not installed.
+# The interposition of GLX's entry-point lookup (private/) is not installed.
 vtk_module_include(LabLight::Context PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private ${OSMESA_INCLUDE_DIR})
 vtk_module_link(LabLight::Context PRIVATE OpenGL::EGL X11::X11 ${CMAKE_DL_LIBS})

@@ -1,6 +1,6 @@
 #include "vtkLabHeadlessRenderWindow.h"
 
-#include "LabGlewWithoutGlx.h"
+#include <vtk_glew.h>
 
 vtkLabHeadlessRenderWindow::vtkLabHeadlessRenderWindow()
 {
@@ -36,11 +36,6 @@ void vtkLabHeadlessRenderWindow::Initialize()
     return;
   }
   std::string why;
-  if (!lablight::glewWithoutGlxActive(why))
-  {
-    this->StartError = why;
-    return;
-  }
   if (!this->CreateContext(why))
   {
     this->DestroyContext();
@@ -58,6 +53,30 @@ void vtkLabHeadlessRenderWindow::Initialize()
   {
     this->StartError = "VTK could not initialise OpenGL 3.2 on the context";
   }
+}
+
+// Debian's GLEW is built for GLX: glewInit() loads the OpenGL entry points, then ends in
+// glxewInit(), which fails where no GLX display is current, as on these contexts (VTK then
+// stops: "GLEW could not be initialized"). The window takes that one failure itself, whichever
+// glxewInit the dynamic linker bound first (Python's `import vtk` binds GLEW's own before
+// LabLight is loaded); the rest is what VTK 9.1 to 9.3 do after glewInit().
+void vtkLabHeadlessRenderWindow::OpenGLInitContext()
+{
+  this->ContextCreationTime.Modified();
+  if (this->Initialized)
+  {
+    return;
+  }
+  const GLenum result = glewInit();
+  this->GlewInitValid = result == GLEW_OK || result == GLEW_ERROR_NO_GLX_DISPLAY;
+  if (!this->GlewInitValid || (!GLEW_VERSION_3_2 && !GLEW_VERSION_3_1))
+  {
+    return; // Initialize says that OpenGL 3.2 could not be initialised
+  }
+  this->Initialized = true;
+  GLfloat lineWidths[2];
+  glGetFloatv(this->LineSmoothing ? GL_SMOOTH_LINE_WIDTH_RANGE : GL_ALIASED_LINE_WIDTH_RANGE, lineWidths);
+  this->MaximumHardwareLineWidth = glGetError() == GL_NO_ERROR ? lineWidths[1] : 1.0f;
 }
 
 void vtkLabHeadlessRenderWindow::Finalize()

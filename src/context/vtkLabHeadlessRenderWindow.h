@@ -22,6 +22,8 @@ public:
   const std::string& GetStartError() const { return this->StartError; }
 
   void Initialize() override;
+  /// VTK's, but for GLEW's GLX part: see the source.
+  void OpenGLInitContext() override;
   void Finalize() override;
   void MakeCurrent() override;
   void ReleaseCurrent() override;

@@ -9,7 +9,14 @@ import os
 import sys
 import unittest
 
-import lablight  # first: its glxewInit must be bound before VTK's OpenGL module loads GLEW
+# vtk first, as nearly every VTK script does (the EGL window starts whatever came first); the
+# OSMesa window needs LabLight's GL entry-point lookup bound first (lablight/__init__.py).
+if os.environ.get("LABLIGHT_TEST_BACKEND") == "osmesa":
+    import lablight
+    import vtk  # noqa: F401
+else:
+    import vtk  # noqa: F401
+    import lablight
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkWindowToImageFilter

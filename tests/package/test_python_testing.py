@@ -10,7 +10,7 @@ import sys
 import unittest
 from pathlib import Path
 
-import lablight  # first: its glxewInit must be bound before VTK's OpenGL module loads GLEW
+import lablight
 import lablight.testing
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
