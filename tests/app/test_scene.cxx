@@ -196,10 +196,8 @@ TEST_F(SceneFile, SyntaxErrorsNameTheLine)
     this->path() +
       ": line 3, column 14: syntax error while parsing value - unexpected ','; "
       "expected '[', '{', or a literal");
-  EXPECT_EQ(this->error(""),
-    this->path() +
-      ": line 1, column 1: syntax error while parsing value - unexpected end of input; "
-      "expected '[', '{', or a literal");
+  EXPECT_EQ(this->error(""), this->path() + ": no JSON value: the file is empty");
+  EXPECT_EQ(this->error(" \n\t\n"), this->path() + ": no JSON value: the file is empty");
 }
 
 TEST_F(SceneFile, NumbersBeyondADoubleNameTheLineAndTheKeyPath)

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 
 namespace fs = std::filesystem;
 using labtest::ImportSummary;
@@ -49,6 +50,8 @@ const std::map<std::string, Expected> corpus = {
   { "OBJ/point_cloud.obj", { 1, 0, 0, 3, 0, "", "no mtllib" } },
   { "OBJ/regr01.obj", { 12, 2710, 0, 0, 0, "", "" } },
   { "OBJ/regr_3429812.obj", { 1, 4, 0, 0, 0, "", "" } },
+  // Colours on two of its five vertices ("v x y z r g b"): the triangles take none.
+  { "OBJ/only_a_part_of_vertexcolors.obj", { 1, 3, 0, 0, 0, "", "no mtllib" } },
   { "OBJ/space_in_material_name.obj", { 1, 64, 0, 0, 0, "", "" } },
   // Five materials, four used, each with its own map_Kd written `.\file.jpg`.
   { "OBJ/spider.obj", { 4, 1368, 0, 0, 4, "", "" } },
@@ -62,6 +65,14 @@ const std::map<std::string, Expected> corpus = {
 };
 
 const fs::path assimp = "/usr/share/assimp/models";
+
+// Files of assimp-testmodels 5.4 (trixie) that bookworm's 5.2 has not: listed, and absent there.
+const std::set<std::string> since54 = { "OBJ/only_a_part_of_vertexcolors.obj" };
+
+bool installed(const std::string& relative)
+{
+  return since54.count(relative) == 0 || fs::exists(assimp / relative);
+}
 
 bool hasWarning(vtkLabOBJImporter* importer, const std::string& part)
 {
@@ -95,13 +106,22 @@ TEST(ObjCorpus, EveryFileIsListed)
       }
     }
   }
-  EXPECT_EQ(found, corpus.size());
+  size_t absent = 0;
+  for (const std::string& relative : since54)
+  {
+    absent += installed(relative) ? 0 : 1;
+  }
+  EXPECT_EQ(found, corpus.size() - absent);
 }
 
 TEST(ObjCorpus, ImportsAsListed)
 {
   for (const auto& [relative, expected] : corpus)
   {
+    if (!installed(relative))
+    {
+      continue;
+    }
     SCOPED_TRACE(relative);
     auto importer = labtest::import((assimp / relative).string());
     const ImportSummary got = labtest::summarize(importer);

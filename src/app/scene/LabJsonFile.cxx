@@ -4,6 +4,7 @@
 #include "LabExitCode.h"
 
 #include <fstream>
+#include <istream>
 #include <vector>
 
 namespace lablight
@@ -124,6 +125,11 @@ std::string syntaxError(const json::parse_error& error)
 json readJsonFile(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
+  // The lab's own words, not nlohmann's, whose message for no input changed in 3.11.
+  if (in.is_open() && (in >> std::ws).peek() == std::ifstream::traits_type::eof())
+  {
+    throw Error(exitcode::badInput, path + ": no JSON value: the file is empty");
+  }
   json document;
   try
   {

@@ -22,6 +22,7 @@ const std::set<std::string> knownKeys = { "newmtl", "Ka", "Kd", "Ks", "Ke", "Kt"
 /// 0), and a detail for every key it skips.
 struct Given
 {
+  std::vector<std::string> names; // each newmtl's, trimmed, in order: the lab's reading
   std::set<std::string> kd;
   std::set<std::string> ks;
   std::set<std::string> ns;
@@ -51,6 +52,10 @@ Given scanKeys(const std::string& text, Diagnostics& diagnostics)
     if (key == "newmtl")
     {
       material = trimmed(line.substr(line.find("newmtl") + 6));
+      if (!material.empty()) // tinyobjloader makes no material of a nameless newmtl
+      {
+        given.names.push_back(material);
+      }
     }
     else if (key == "Kd")
     {
@@ -150,6 +155,12 @@ bool readMtl(const fs::path& file, std::map<std::string, Material>& materials, D
   for (std::string line; std::getline(warnings, line);)
   {
     mtl.warning(0, line);
+  }
+  // tinyobjloader reads names with spaces differently in 2.0.0~rc10 (bookworm) and rc13
+  // (trixie): the names are the lab's own reading of each material's newmtl.
+  for (size_t i = 0; i < parsed.size() && parsed.size() == given.names.size(); ++i)
+  {
+    parsed[i].name = given.names[i];
   }
   for (tinyobj::material_t& values : parsed)
   {
