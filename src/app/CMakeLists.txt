@@ -30,6 +30,8 @@ add_library(LabLightApp STATIC
   scene/LabDataFiles.cxx
   scene/LabDataLook.cxx
   scene/LabFileChecks.cxx
+  scene/LabPlyColours.cxx
+  scene/LabPlyHeader.cxx
   scene/LabImportedLights.cxx
   scene/LabJsonFile.cxx
   scene/LabModels.cxx

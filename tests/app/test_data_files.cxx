@@ -400,6 +400,63 @@ TEST(DataFiles, SceneDataObjectsHaveTheLookKeys)
       ": objects[0].colormap: unknown value 'jet' (expected viridis, inferno, cool-warm, grayscale, rainbow)\n");
 }
 
+// Float colours (0 to 1) are the lab's to scale: VTK 9.1's reader casts them to bytes unscaled,
+// 9.3's to 0. Channels in any order, ASCII and binary, after another element.
+TEST(DataFiles, PlyFloatColoursAreScaledToBytes)
+{
+  const std::string header = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                             "property float blue\nproperty float red\nproperty double green\nproperty float alpha\n"
+                             "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string ascii = folder() + "/float-colours-ascii.ply";
+  writeText(ascii, "ply\nformat ascii 1.0\n" + header +
+      "0 0 0 1 0 0.5 1\n1 0 0 0 1 0.25 0.5\n0 1 0 0.2 0.4 0.6 0.8\n3 0 1 2\n");
+  std::string body;
+  const auto put = [&body](auto value) { body.append(reinterpret_cast<const char*>(&value), sizeof value); };
+  for (const auto& v : std::vector<std::array<double, 7>>{
+         { 0, 0, 0, 1, 0, 0.5, 1 }, { 1, 0, 0, 0, 1, 0.25, 0.5 }, { 0, 1, 0, 0.2, 0.4, 0.6, 0.8 } })
+  {
+    for (int i = 0; i < 5; ++i)
+    {
+      put(float(v[i]));
+    }
+    put(v[5]); // green: double
+    put(float(v[6]));
+  }
+  put(static_cast<unsigned char>(3));
+  for (int i : { 0, 1, 2 })
+  {
+    put(i);
+  }
+  const std::string binary = folder() + "/float-colours-binary.ply";
+  writeText(binary, "ply\nformat binary_little_endian 1.0\n" + header + body);
+  for (const std::string& path : { ascii, binary })
+  {
+    SCOPED_TRACE(path);
+    const auto blocks = lablight::readDataFile(path);
+    ASSERT_EQ(blocks.size(), 1u);
+    vtkDataArray* colours = blocks[0]->GetPointData()->GetScalars();
+    ASSERT_NE(colours, nullptr);
+    ASSERT_EQ(colours->GetNumberOfComponents(), 4);
+    const std::vector<std::array<double, 4>> rgba{ { 0, 128, 255, 255 }, { 255, 64, 0, 128 }, { 102, 153, 51, 204 } };
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        EXPECT_EQ(colours->GetComponent(i, c), rgba[i][c]) << "vertex " << i << ", channel " << c;
+      }
+    }
+  }
+  // assimp-testmodels' float-color.ply: a blue, opaque triangle.
+  const auto blocks = lablight::readDataFile("/usr/share/assimp/models/PLY/float-color.ply");
+  ASSERT_EQ(blocks.size(), 1u);
+  vtkDataArray* colours = blocks[0]->GetPointData()->GetScalars();
+  ASSERT_NE(colours, nullptr);
+  for (int c = 0; c < 4; ++c)
+  {
+    EXPECT_EQ(colours->GetComponent(2, c), (std::array<double, 4>{ 0, 0, 255, 255 })[c]);
+  }
+}
+
 // Real files that this project did not write: Debian's assimp-testmodels (packages.txt).
 TEST(DataFiles, RealFilesOpenWithTheirCells)
 {
@@ -422,11 +479,21 @@ TEST(DataFiles, RealFilesOpenWithTheirCells)
     EXPECT_EQ(run.exitCode, 0) << run.err;
     EXPECT_GT(labtest::luminanceDeviation(labtest::readPng(folder() + "/data.png")), 2.0);
   }
-  // Its pond.0.ply is 69 bytes shorter than its header declares (VTK reads past the end).
+  // Its pond.0.ply, 70051 vertices and no faces, is 69 bytes shorter than its header declares
+  // in assimp-testmodels 5.2 (bookworm; VTK reads past the end), whole in 5.4 (trixie).
   const std::string pond = (corpus / "PLY/pond.0.ply").string();
+  const bool truncated = fs::file_size(pond) == 2171788;
+  ASSERT_TRUE(truncated || fs::file_size(pond) == 2171857) << "another pond.0.ply: check it by hand";
   const labtest::Run run = render({ pond });
   expectOneLine(run, pond);
-  EXPECT_NE(run.err.find("the body ends before the 70051 'vertex'"), std::string::npos) << run.err;
+  if (truncated)
+  {
+    EXPECT_NE(run.err.find("the body ends before the 70051 'vertex'"), std::string::npos) << run.err;
+  }
+  else
+  {
+    EXPECT_EQ(run.err, "lablight: " + pond + ": no cells to draw\n");
+  }
 }
 
 TEST(DataFiles, OtherToolsScenesImportUnderTheLabShading)

@@ -3,6 +3,7 @@
 #include "LabError.h"
 #include "LabExitCode.h"
 #include "LabFileChecks.h"
+#include "LabPlyColours.h"
 #include "LabPbrMaterial.h"
 #include "LabScene.h"
 #include "vtkLabOutputWindow.h"
@@ -26,7 +27,6 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSTLReader.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkVRMLImporter.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLMultiBlockDataReader.h>
@@ -143,20 +143,6 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& path)
   return nullptr;
 }
 
-// Colours of 0 or 1 cast to bytes, back to 0 or 255 (VTK's PLY reader does not scale floats).
-void scaleUnitColours(vtkDataArray* colours)
-{
-  auto* bytes = vtkUnsignedCharArray::SafeDownCast(colours);
-  if (!bytes)
-  {
-    return;
-  }
-  for (vtkIdType i = 0; i < bytes->GetNumberOfValues(); ++i)
-  {
-    bytes->SetValue(i, bytes->GetValue(i) ? 255 : 0);
-  }
-}
-
 void collectBlocks(vtkDataObject* data, std::vector<vtkSmartPointer<vtkDataSet>>& blocks)
 {
   if (auto* set = vtkDataSet::SafeDownCast(data))
@@ -245,12 +231,11 @@ std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path)
   }
   std::vector<vtkSmartPointer<vtkDataSet>> blocks;
   collectBlocks(reader->GetOutputDataObject(0), blocks);
-  if (extension == ".ply" && plyHasFloatColours(path))
+  int components = 0;
+  const std::vector<double> colours = extension == ".ply" ? plyFloatColours(path, components) : std::vector<double>{};
+  for (vtkDataSet* block : colours.empty() ? std::vector<vtkSmartPointer<vtkDataSet>>{} : blocks)
   {
-    for (vtkDataSet* block : blocks)
-    {
-      scaleUnitColours(block->GetPointData()->GetScalars());
-    }
+    setPlyFloatColours(block, colours, components);
   }
   if (blocks.empty())
   {

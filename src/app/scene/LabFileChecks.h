@@ -12,9 +12,6 @@ namespace lablight
 std::string stlProblem(const std::string& path);
 /// Why the PLY file's header is bad or its body is shorter than the header declares, or empty.
 std::string plyProblem(const std::string& path);
-/// Whether the PLY file's vertex colours are floats (0 to 1), which VTK 9.1's reader casts
-/// to bytes unscaled.
-bool plyHasFloatColours(const std::string& path);
 }
 
 #endif
