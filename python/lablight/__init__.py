@@ -6,7 +6,7 @@
 
 The EGL window starts whatever was imported first (it initialises GLEW itself). The OSMesa
 window needs LabLight's lookup of the GL entry points to be the one VTK's GLEW binds: import
-lablight before vtk there, or put liblablight-context.so in LD_PRELOAD beside libOSMesa.
+lablight before vtk there, with libOSMesa.so.8 preloaded.
 """
 from .LabLightContext import *  # noqa: F401,F403
 from .LabLightShading import *  # noqa: F401,F403
