@@ -3,6 +3,7 @@
 #include "LabError.h"
 #include "LabExitCode.h"
 #include "LabFileChecks.h"
+#include "LabPlyColours.h"
 #include "LabScene.h"
 #include "vtkLabOutputWindow.h"
 #include "vtkLabSceneImporter.h"
@@ -139,20 +140,6 @@ vtkSmartPointer<vtkAlgorithm> readerFor(const std::string& path)
   return nullptr;
 }
 
-// Colours of 0 or 1 cast to bytes, back to 0 or 255 (VTK's PLY reader does not scale floats).
-void scaleUnitColours(vtkDataArray* colours)
-{
-  auto* bytes = vtkUnsignedCharArray::SafeDownCast(colours);
-  if (!bytes)
-  {
-    return;
-  }
-  for (vtkIdType i = 0; i < bytes->GetNumberOfValues(); ++i)
-  {
-    bytes->SetValue(i, bytes->GetValue(i) ? 255 : 0);
-  }
-}
-
 void collectBlocks(vtkDataObject* data, std::vector<vtkSmartPointer<vtkDataSet>>& blocks)
 {
   if (auto* set = vtkDataSet::SafeDownCast(data))
@@ -240,12 +227,11 @@ std::vector<vtkSmartPointer<vtkDataSet>> readDataFile(const std::string& path)
   }
   std::vector<vtkSmartPointer<vtkDataSet>> blocks;
   collectBlocks(reader->GetOutputDataObject(0), blocks);
-  if (extension == ".ply" && plyHasFloatColours(path))
+  int components = 0;
+  const std::vector<double> colours = extension == ".ply" ? plyFloatColours(path, components) : std::vector<double>{};
+  for (vtkDataSet* block : colours.empty() ? std::vector<vtkSmartPointer<vtkDataSet>>{} : blocks)
   {
-    for (vtkDataSet* block : blocks)
-    {
-      scaleUnitColours(block->GetPointData()->GetScalars());
-    }
+    setPlyFloatColours(block, colours, components);
   }
   if (blocks.empty())
   {
