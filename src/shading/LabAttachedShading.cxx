@@ -77,14 +77,13 @@ public:
   // (drawn with those shaders where they changed) and their uniforms.
   void SetShadowUniforms()
   {
-    if (!this->Actor || !this->Renderer)
+    if (!this->Actor || !this->Renderer || !this->HasShadows)
     {
-      return;
+      return; // without shadows the blank ones Execute declared stay
     }
     auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(this->Actor->GetShaderProperty());
-    const lablight::ShadowUniforms shadows =
-      this->HasShadows ? vtkLabShadowMaps::Of(this->Renderer)->Prepare(this->Renderer) : lablight::ShadowUniforms{};
-    lablight::setShadowUniforms(shaders->GetFragmentCustomUniforms(), lablight::paddedShadowUniforms(shadows));
+    lablight::setShadowUniforms(
+      shaders->GetFragmentCustomUniforms(), vtkLabShadowMaps::Of(this->Renderer)->Prepare(this->Renderer));
   }
 
 private:

@@ -165,6 +165,6 @@ void vtkLabPolyDataMapper::SetLightingShaderParameters(vtkOpenGLHelper& cellBO, 
   if (rig.shadowMaps > 0 && !baking)
   {
     lablight::setShadowUniforms(
-      cellBO.Program, lablight::paddedShadowUniforms(vtkLabShadowMaps::Of(ren)->Prepare(ren)));
+      cellBO.Program, vtkLabShadowMaps::Of(ren)->Prepare(ren));
   }
 }

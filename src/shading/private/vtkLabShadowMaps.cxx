@@ -1,5 +1,6 @@
 #include "vtkLabShadowMaps.h"
 
+#include "LabShaderCode.h" // paddedShadowUniforms
 #include "vtkLabShading.h"
 
 #include <vtkActor.h>
@@ -264,9 +265,19 @@ void vtkLabShadowMaps::Draw(vtkRenderer* renderer, const std::vector<vtkProp*>& 
   state->PopFramebufferBindings();
 }
 
-lablight::ShadowUniforms vtkLabShadowMaps::Prepare(vtkRenderer* renderer)
+const lablight::ShadowUniforms& vtkLabShadowMaps::Prepare(vtkRenderer* renderer)
 {
   this->Update(renderer);
+  if (!this->PreparedThisFrame)
+  {
+    this->FrameUniforms = lablight::paddedShadowUniforms(this->UniformsFor(renderer));
+    this->PreparedThisFrame = true;
+  }
+  return this->FrameUniforms;
+}
+
+lablight::ShadowUniforms vtkLabShadowMaps::UniformsFor(vtkRenderer* renderer)
+{
   lablight::ShadowUniforms u;
   const auto [width, height] = this->Layout.atlasSize;
   if (this->Layout.maps.empty())
@@ -331,6 +342,7 @@ bool vtkLabShadowMaps::PreReplaceShaderValues(
 void vtkLabShadowMaps::EndFrame()
 {
   this->UpdatedThisFrame = false;
+  this->PreparedThisFrame = false;
   this->Atlas->Deactivate();
 }
 

@@ -59,8 +59,9 @@ public:
   /// Returns whether it drew them.
   bool Update(vtkRenderer* renderer);
 
-  /// The uniforms for the renderer's active camera, the atlas bound until the render ends.
-  lablight::ShadowUniforms Prepare(vtkRenderer* renderer);
+  /// The uniforms for the renderer's active camera, padded to the shader's array sizes, made
+  /// once a frame for all its actors; the atlas bound until the render ends.
+  const lablight::ShadowUniforms& Prepare(vtkRenderer* renderer);
 
   /// Whether the maps are being drawn now (the props draw depth alone).
   bool Drawing() const { return this->InDraw; }
@@ -85,6 +86,7 @@ private:
   void operator=(const vtkLabShadowMaps&) = delete;
 
   void Draw(vtkRenderer* renderer, const std::vector<vtkProp*>& casters);
+  lablight::ShadowUniforms UniformsFor(vtkRenderer* renderer);
   void EndFrame();
 
   lablight::ShadowSettings Settings;
@@ -94,6 +96,8 @@ private:
   std::vector<double> DrawnFor; // the lights, casters and settings the maps hold
   bool InDraw = false;
   bool UpdatedThisFrame = false;
+  bool PreparedThisFrame = false;
+  lablight::ShadowUniforms FrameUniforms;
   int Draws = 0;
 };
 
