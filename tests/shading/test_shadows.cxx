@@ -642,3 +642,18 @@ TEST(Shadows, EightShadowedLightsInBothLightPaths)
     expectMatches(c, Shading::Attached);
   }
 }
+
+// A translucent caster (d < 1) draws in VTK's translucent pass only and casts no shadow: with
+// the box at opacity 0.5 the frame is the same with the light's shadows on and off.
+TEST(Shadows, TranslucentActorsCastNone)
+{
+  Frames frames({ directional() });
+  ASSERT_TRUE(frames.scene.window);
+  lablight::setShadows(frames.scene.renderer, false);
+  EXPECT_GT(labtest::maxChannelDifference(frames.draw(), frames.scene.image), 30) << "the opaque box's shadow";
+  vtkActor* box = vtkActor::SafeDownCast(frames.scene.renderer->GetActors()->GetItemAsObject(1));
+  box->GetProperty()->SetOpacity(0.5);
+  const Image without = frames.draw();
+  lablight::setShadows(frames.scene.renderer, true);
+  EXPECT_LE(labtest::maxChannelDifference(frames.draw(), without), 1);
+}
