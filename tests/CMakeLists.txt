@@ -1,5 +1,5 @@
 # The tests, grouped as src/ is: support/ (what they share), import/, shading/, context/,
-# app/, and package/ (the installed package and the Python module).
+# app/, package/ (the installed package and the Python module) and docs/ (the documentation).
 find_package(GTest REQUIRED)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 # xvfb-run -a races when two start at once, so every test under it takes this lock.
@@ -88,3 +88,4 @@ add_subdirectory(shading)
 add_subdirectory(context)
 add_subdirectory(app)
 add_subdirectory(package)
+add_subdirectory(docs)

@@ -225,7 +225,7 @@ TEST(App, ReferenceMetricsTheirDefaultThresholdsAndTheirMistakes)
   const labtest::Run pixels = runHeadless({ scene, "--reference", baseline, "--reference-metric", "pixels" });
   EXPECT_EQ(pixels.out, "reference error 0 (threshold 0.15): match\n");
 
-  // Maps off: about a fifth of the SSIM lost on this scene (README), above the default.
+  // Maps off: about a fifth of the SSIM lost on this scene (docs/regression-testing.md), above the default.
   const std::string render = out("metric-no-maps.png");
   const std::string heat = out("metric-no-maps.diff.png");
   const labtest::Run noMaps =

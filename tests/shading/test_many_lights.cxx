@@ -1,4 +1,4 @@
-// Many point lights (README, "Many lights"): the culling radius against the contract's CPU
+// Many point lights (docs/lab-shading.md, "Many lights"): the culling radius against the contract's CPU
 // reference, what the clusters leave out against the bound, and lab8 under 64 lights drawn
 // with the clusters against every light everywhere.
 #include "LabLightCulling.h"
