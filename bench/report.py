@@ -121,7 +121,7 @@ def whole(folder, path):
         rounds.setdefault(tool, []).append((float(wall), float(user) + float(system), float(kib) / 1024))
     medians = {tool: [statistics.median(r[i] for r in rs) for i in range(3)] for tool, rs in rounds.items()}
     rows = [f"| {tool} | {w:.2f} s | {c:.2f} s | {m:.0f} MiB | {len(rounds[tool])} |" for tool, (w, c, m) in medians.items()]
-    *tools, other = list(medians)
+    *tools, other = list(medians)  # without F3D, lablight alone and no ratio
     b = medians[other]
     for tool in tools:  # each against the last (F3D)
         a = medians[tool]
