@@ -1,14 +1,10 @@
 #!/usr/bin/env python3
 """Every relative link of README.md and docs/*.md names a file of the checkout, and a link to a
-heading of a Markdown page names one that the page has (GitHub's anchors). docs/paraview.md and
-docs/interaction.md come from other branches and are not checked."""
+heading of a Markdown page names one that the page has (GitHub's anchors)."""
 import glob
 import os
 import re
 import sys
-
-UNCHECKED = {"docs/paraview.md", "docs/interaction.md"}
-
 
 def anchors(path):
     """GitHub's anchors of a page's headings: lower case, punctuation dropped, spaces as '-'."""
@@ -33,8 +29,6 @@ def main(source):
                 continue
             file, _, anchor = target.partition("#")
             path = os.path.normpath(os.path.join(os.path.dirname(page), file)) if file else page
-            if os.path.relpath(path, source) in UNCHECKED:
-                continue
             links += 1
             where = f"{os.path.relpath(page, source)}: {target}"
             if not os.path.exists(path):
