@@ -55,3 +55,15 @@ target_link_libraries(lablight PRIVATE LabLightApp)
 target_compile_definitions(lablight PRIVATE LABLIGHT_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 vtk_module_autoinit(TARGETS lablight MODULES ${VTK_LIBRARIES})
 install(TARGETS lablight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The man page is made from --help by help2man, with doc/lablight.h2m's sections (scene files,
+# exit status, examples), so that its options are always the program's.
+find_program(HELP2MAN help2man REQUIRED)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lablight.1
+  COMMAND ${HELP2MAN} --no-info --include=${CMAKE_CURRENT_SOURCE_DIR}/doc/lablight.h2m
+    --output=${CMAKE_CURRENT_BINARY_DIR}/lablight.1 $<TARGET_FILE:lablight>
+  DEPENDS lablight doc/lablight.h2m VERBATIM)
+add_custom_target(lablight_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/lablight.1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lablight.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES doc/lablight.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  RENAME lablight)

@@ -103,4 +103,9 @@ add_test(NAME test_mutation COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE
   $<TARGET_FILE:lablight> --smoke --out ${PROJECT_BINARY_DIR}/tests/out/mutation)
 set_tests_properties(test_mutation PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 900)
 
+# Tab completion and the man page against the program's --help and messages.
+add_test(NAME test_completion COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_completion.py
+  $<TARGET_FILE:lablight> ${PROJECT_SOURCE_DIR}/src/app/doc/lablight.bash-completion
+  ${PROJECT_BINARY_DIR}/src/app/lablight.1)
+
 lablight_sanitize_tests()
