@@ -108,4 +108,8 @@ add_test(NAME test_completion COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOUR
   $<TARGET_FILE:lablight> ${PROJECT_SOURCE_DIR}/src/app/doc/lablight.bash-completion
   ${PROJECT_BINARY_DIR}/src/app/lablight.1)
 
+# The batch report's index.html in headless Chromium: images loaded, failures first, no network.
+add_test(NAME test_report_browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_report_browser.py
+  $<TARGET_FILE:lablight> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/out)
+
 lablight_sanitize_tests()
