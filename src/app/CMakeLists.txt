@@ -62,6 +62,8 @@ find_program(HELP2MAN help2man REQUIRED)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lablight.1
   COMMAND ${HELP2MAN} --no-info --include=${CMAKE_CURRENT_SOURCE_DIR}/doc/lablight.h2m
     --output=${CMAKE_CURRENT_BINARY_DIR}/lablight.1 $<TARGET_FILE:lablight>
+  # Left-adjusted: --light's long forms cannot be justified (lintian's groff-message).
+  COMMAND sed -i "/^\\.TH /a .ad l" ${CMAKE_CURRENT_BINARY_DIR}/lablight.1
   DEPENDS lablight doc/lablight.h2m VERBATIM)
 add_custom_target(lablight_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/lablight.1)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lablight.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

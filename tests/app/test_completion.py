@@ -83,6 +83,11 @@ class ManPage(unittest.TestCase):
         for section in ("SCENE FILES", "EXIT STATUS", "EXAMPLES"):
             self.assertIn(f"\n{section}\n", page)
 
+    def test_groff_has_no_warnings(self):  # lintian's check of man pages
+        run = subprocess.run(["man", "--warnings", "-E", "UTF-8", "-l", "-Tutf8", "-Z", MAN_PAGE], capture_output=True,
+                             text=True, env=dict(os.environ, LC_ALL="C.UTF-8", MANROFFSEQ="", MANWIDTH="80"))
+        self.assertEqual((run.returncode, run.stderr), (0, ""))
+
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1])
