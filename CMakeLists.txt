@@ -2,14 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(LabLight VERSION 0.1.0 LANGUAGES C CXX
   DESCRIPTION "The lighting of an OpenGL 4 lab, inside VTK")
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+include(${PROJECT_SOURCE_DIR}/cmake/LabLightCompiler.cmake)
 # -Wpedantic is left out: VTK's macros are written `vtkTypeMacro(...);`, an extra `;` to it.
 add_compile_options(-Wall -Wextra)
 # A separate build (build/asan) runs the tests under AddressSanitizer and UBSan.

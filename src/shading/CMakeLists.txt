@@ -1,7 +1,8 @@
-# The lab's GLSL, embedded as C strings so that a shader edit needs no C++ change.
+# The lab's GLSL, embedded as C strings so that a shader edit needs no C++ change. The path
+# is this folder's: the ParaView plugin (paraview/) builds this module in a project of its own.
 set(lablight_shader_sources)
 foreach(shader LabLightingDec LabLightingImpl)
-  vtk_encode_string(INPUT ${PROJECT_SOURCE_DIR}/shaders/${shader}.glsl
+  vtk_encode_string(INPUT ${CMAKE_CURRENT_SOURCE_DIR}/../../shaders/${shader}.glsl
     HEADER_OUTPUT header SOURCE_OUTPUT source)
   list(APPEND lablight_shader_sources ${source})
 endforeach()

@@ -49,10 +49,13 @@ public:
   vtkWeakPointer<vtkRenderer> Renderer;
   lablight::LabLook Look;
 
-  // Before the props draw: the light counts and the maps are compiled in.
+  // Before the props draw: the light counts and the maps are compiled in. An actor that draws
+  // nothing (hidden, or its mapper given no input yet, as ParaView's representations that are
+  // not shown) is left until it does.
   void Execute(vtkObject*, unsigned long, void*) override
   {
-    if (!this->Actor || !this->Renderer)
+    vtkMapper* mapper = this->Actor ? this->Actor->GetMapper() : nullptr;
+    if (!mapper || !this->Renderer || !this->Actor->GetVisibility() || mapper->GetNumberOfInputConnections(0) == 0)
     {
       return;
     }

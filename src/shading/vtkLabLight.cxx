@@ -4,6 +4,8 @@
 
 #include "LabLightParameters.h"
 
+#include <vtkInformation.h>
+#include <vtkInformationDoubleKey.h>
 #include <vtkObjectFactory.h>
 
 vtkStandardNewMacro(vtkLabLight);
@@ -23,16 +25,37 @@ void vtkLabLight::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Shadows: " << (this->Shadows ? "On" : "Off") << "\n";
 }
 
+namespace
+{
+// The strength a plain vtkLight keeps under `key` in its information, else `otherwise`.
+double keptStrength(vtkLight* light, vtkInformationDoubleKey* key, double otherwise)
+{
+  vtkInformation* info = light->GetInformation();
+  return info && info->Has(key) ? info->Get(key) : otherwise;
+}
+}
+
+vtkInformationKeyMacro(vtkLabLight, AMBIENT_STRENGTH, Double);
+vtkInformationKeyMacro(vtkLabLight, SPECULAR_STRENGTH, Double);
+
 double vtkLabLight::AmbientStrengthOf(vtkLight* light)
 {
   auto* lab = vtkLabLight::SafeDownCast(light);
-  return lab ? lab->GetAmbientStrength() : lablight::defaultAmbientStrength;
+  return lab ? lab->GetAmbientStrength()
+             : keptStrength(light, vtkLabLight::AMBIENT_STRENGTH(), lablight::defaultAmbientStrength);
 }
 
 double vtkLabLight::SpecularStrengthOf(vtkLight* light)
 {
   auto* lab = vtkLabLight::SafeDownCast(light);
-  return lab ? lab->GetSpecularStrength() : lablight::defaultSpecularStrength;
+  return lab ? lab->GetSpecularStrength()
+             : keptStrength(light, vtkLabLight::SPECULAR_STRENGTH(), lablight::defaultSpecularStrength);
+}
+
+bool vtkLabLight::HasOwnAmbientStrength(vtkLight* light)
+{
+  vtkInformation* info = light->GetInformation();
+  return vtkLabLight::SafeDownCast(light) || (info && info->Has(vtkLabLight::AMBIENT_STRENGTH()));
 }
 
 double vtkLabLight::InnerConeAngleOf(vtkLight* light)

@@ -2,8 +2,11 @@
 //
 // How the lab's light maps onto vtkLight (any vtkLight works; this class adds two numbers):
 //   colour C           = Intensity x DiffuseColor (vtkLight::SetColor sets it)
-//   ambient strength a = AmbientStrength here  } by default, and for a plain vtkLight,
-//   specular strength s = SpecularStrength here } the lab's (LabLightParameters.h)
+//   ambient strength a = AmbientStrength here  } by default, and for a plain vtkLight
+//   specular strength s = SpecularStrength here } without AMBIENT_STRENGTH or
+//                                                  SPECULAR_STRENGTH in its information
+//                                                  (ParaView's lights carry them), the
+//                                                  lab's (LabLightParameters.h)
 //   directional        = not Positional; travels from Position towards FocalPoint
 //   point light        = Positional with ConeAngle >= 90, attenuated by AttenuationValues
 //                        (Kc, Kl, Kq) over the eye-space distance
@@ -21,6 +24,8 @@
 #include "LabLightShadingModule.h"
 #include <vtkLight.h>
 
+class vtkInformationDoubleKey;
+
 class LABLIGHTSHADING_EXPORT vtkLabLight : public vtkLight
 {
 public:
@@ -36,9 +41,16 @@ public:
   vtkSetMacro(InnerConeAngle, double);
   vtkGetMacro(InnerConeAngle, double);
 
-  /// The strengths of any vtkLight: a vtkLabLight's own, the defaults for others.
+  /// The strengths of any vtkLight: a vtkLabLight's own; else those in its information
+  /// (AMBIENT_STRENGTH, SPECULAR_STRENGTH), where a vtkLight that is no vtkLabLight (as
+  /// ParaView's are) keeps them; else the defaults.
   static double AmbientStrengthOf(vtkLight* light);
   static double SpecularStrengthOf(vtkLight* light);
+  /// Whether the ambient strength is the light's own (a vtkLabLight's, or AMBIENT_STRENGTH),
+  /// not the default that the light rig divides among the lights without one.
+  static bool HasOwnAmbientStrength(vtkLight* light);
+  static vtkInformationDoubleKey* AMBIENT_STRENGTH();
+  static vtkInformationDoubleKey* SPECULAR_STRENGTH();
   /// A spot light's inner cone: a vtkLabLight's own, at most its ConeAngle; else ConeAngle.
   static double InnerConeAngleOf(vtkLight* light);
 

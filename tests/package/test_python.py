@@ -28,6 +28,8 @@ EYE_Z = 5.0
 # As test_lab_lighting.cxx: 8-bit rounding and GPU float arithmetic stay well under 2/255.
 TOLERANCE = 2.0
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tests", "support"))
+from lab_lighting_reference import shade  # noqa: E402
 OUTPUT_DIR = sys.argv.pop(1) if len(sys.argv) > 1 else "."
 
 
@@ -74,43 +76,6 @@ def point(position, attenuation, colour=(1, 1, 1), ambient=0.2, specular=0.5):
     light.SetPosition(*position)
     light.SetAttenuationValues(*attenuation)
     return light
-
-
-# The contract of shared/lab8-lighting.md in eye space, a twin of tests/support/LabLightingReference.cxx.
-def sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def dot(a, b):
-    return sum(x * y for x, y in zip(a, b))
-
-
-def normalize(a):
-    length = math.sqrt(dot(a, a))
-    return [x / length for x in a]
-
-
-def shade(p, n, kd, ks, ns, lights, phong):
-    """lights: (L or None for a point light, eye-space Q, (Kc, Kl, Kq), C, a, s)."""
-    v = normalize([-x for x in p])
-    shininess = min(max(ns, 1.0), 1000.0)
-    colour = [0.0, 0.0, 0.0]
-    for direction, q, (kc, kl, kq), c, a, s in lights:
-        if direction is not None:
-            l, att = normalize([-x for x in direction]), 1.0
-        else:
-            to_light = sub(q, p)
-            d = math.sqrt(dot(to_light, to_light))
-            l, att = normalize(to_light), 1.0 / (kc + kl * d + kq * d * d)
-        if phong:
-            r = sub([2 * dot(n, l) * x for x in n], l)  # reflect(-L, N)
-            k = max(dot(r, v), 0.0) ** shininess
-        else:
-            k = max(dot(n, normalize([x + y for x, y in zip(l, v)])), 0.0) ** shininess
-        diffuse = a + max(dot(n, l), 0.0)
-        for i in range(3):
-            colour[i] += att * c[i] * (diffuse * kd[i] + s * k * ks[i])
-    return [min(x, 1.0) for x in colour]
 
 
 def expect_quad_matches(test, pixel, kd, ks, ns, eye_lights, phong):

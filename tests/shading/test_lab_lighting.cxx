@@ -5,10 +5,13 @@
 #include "LabLightingReference.h"
 #include "LabLights.h"
 #include "LabTestSupport.h"
+#include "vtkLabLight.h"
 #include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkInformation.h>
+#include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
@@ -52,6 +55,7 @@ struct Scene
   std::vector<lablight::LightParameters> point;
   bool headlight = false;
   int switchedOff = 0; // extra point lights, switched off
+  bool plainPointLights = false; // as plain vtkLights, their strengths in their information (ParaView's)
   lablight::ShadingModel model = lablight::ShadingModel::BlinnPhong;
   std::optional<labtest::Checker> diffuseMap;
   std::optional<labtest::Checker> specularMap;
@@ -136,8 +140,17 @@ labtest::Image render(const Scene& scene)
   }
   for (const lablight::LightParameters& light : scene.point)
   {
-    renderer->AddLight(
-      lablight::makePointLight(light.position, light.attenuation, light.colour, light.ambient, light.specular));
+    vtkSmartPointer<vtkLight> lamp =
+      lablight::makePointLight(light.position, light.attenuation, light.colour, light.ambient, light.specular);
+    if (scene.plainPointLights)
+    {
+      vtkNew<vtkLight> plain;
+      plain->DeepCopy(lamp);
+      plain->GetInformation()->Set(vtkLabLight::AMBIENT_STRENGTH(), light.ambient);
+      plain->GetInformation()->Set(vtkLabLight::SPECULAR_STRENGTH(), light.specular);
+      lamp = plain;
+    }
+    renderer->AddLight(lamp);
   }
   for (int i = 0; i < scene.switchedOff; ++i)
   {
@@ -373,6 +386,18 @@ TEST(LabLighting, DirectionalAndTwoPointLights)
     scene.switchedOff = 1;
     expectMatchesReference(scene);
   }
+}
+
+// A vtkLight that is no vtkLabLight keeps its own strengths in its information, each light
+// its own, none divided among the others (ParaView's lights, through the LabLight plugin).
+TEST(LabLighting, PlainPointLightsWithTheirStrengthsInTheirInformation)
+{
+  Scene scene;
+  scene.kd = { 0.7, 0.6, 0.5 };
+  scene.plainPointLights = true;
+  scene.point.push_back(lablight::pointLight({ -0.6, 0.2, 1.0 }, row(13), { 1.0, 0.8, 0.6 }, 0.35, 0.9));
+  scene.point.push_back(lablight::pointLight({ 0.7, -0.3, 1.2 }, row(20), { 0.4, 0.6, 1.0 }, 0.05, 0.2));
+  expectMatchesReference(scene);
 }
 
 TEST(LabLighting, SixteenPointLightsAndADirectionalOne)

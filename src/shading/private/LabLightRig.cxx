@@ -41,7 +41,7 @@ Vec3 colourOf(vtkLight* light)
   return { i * c[0], i * c[1], i * c[2] };
 }
 
-// How many of the renderer's lights that are on are plain vtkLights, not vtkLabLights.
+// How many of the renderer's lights that are on have no ambient strength of their own.
 int plainLightsOn(vtkLightCollection* lights)
 {
   int count = 0;
@@ -49,7 +49,7 @@ int plainLightsOn(vtkLightCollection* lights)
   lights->InitTraversal(it);
   while (vtkLight* light = lights->GetNextLight(it))
   {
-    count += light->GetSwitch() && !vtkLabLight::SafeDownCast(light) ? 1 : 0;
+    count += light->GetSwitch() && !vtkLabLight::HasOwnAmbientStrength(light) ? 1 : 0;
   }
   return count;
 }
@@ -110,7 +110,7 @@ LightRig lightsThrough(vtkRenderer* renderer, vtkMatrix4x4* view)
     }
     double position[3];
     light->GetTransformedPosition(position);
-    const double ambient = vtkLabLight::AmbientStrengthOf(light) / (vtkLabLight::SafeDownCast(light) ? 1 : plain);
+    const double ambient = vtkLabLight::AmbientStrengthOf(light) / (vtkLabLight::HasOwnAmbientStrength(light) ? 1 : plain);
     const double specular = vtkLabLight::SpecularStrengthOf(light);
     if (!light->GetPositional())
     {

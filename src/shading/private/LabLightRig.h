@@ -40,8 +40,9 @@ struct LightRig
 
 /// The renderer's switched-on lights for its active camera, the first maxDirectionalLights,
 /// maxPointLights and maxSpotLights of each kind; more give one warning per process.
-/// A plain vtkLight's ambient strength is the lab's divided among the plain vtkLights that
-/// are on, so that a vtkLightKit's five lights give the ambient of one.
+/// A plain vtkLight's ambient strength is the lab's divided among the lights that are on
+/// with none of their own (vtkLabLight::HasOwnAmbientStrength), so that a vtkLightKit's
+/// five lights give the ambient of one.
 /// Lights that cast shadows (vtkLabLight::Shadows) get a shadow map each in this order, up
 /// to maxShadowedLights (more cast none, with one warning per process).
 LightRig eyeSpaceLights(vtkRenderer* renderer);
