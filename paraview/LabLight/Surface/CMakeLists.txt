@@ -1,0 +1,3 @@
+vtk_module_add_module(LabLight::ParaView
+  CLASSES vtkLabLightStrengthProperty vtkLabSurfaceRepresentation)
+paraview_add_server_manager_xmls(XMLS LabLight.xml)
