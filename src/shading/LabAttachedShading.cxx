@@ -207,8 +207,10 @@ bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model
   shading->Actor = actor;
   shading->Renderer = renderer;
   shading->Look.model = model;
-  // Shaders first (priority 1), then the shadow maps and their uniforms (priority -1).
-  renderer->AddObserver(vtkCommand::StartEvent, shading, 1.0);
+  // Shaders first (priority -0.5), then the shadow maps and their uniforms (priority -1); both
+  // after the renderer's own start observers (priority 0), which may set its camera: ParaView's
+  // vtkSynchronizedRenderers gives each rank the first rank's camera there.
+  renderer->AddObserver(vtkCommand::StartEvent, shading, -0.5);
   vtkNew<vtkCallbackCommand> shadows;
   shadows->SetClientData(shading.Get());
   shadows->SetCallback(
