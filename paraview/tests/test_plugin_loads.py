@@ -1,5 +1,6 @@
 """The LabLight plugin loads in pvbatch (from PV_PLUGIN_PATH): Lab Surface is a representation
-type with the lab's defaults, and ParaView's lights have the lab's terms with theirs."""
+type of polygonal, unstructured and image data, with the lab's defaults, and ParaView's lights
+have the lab's terms with theirs."""
 
 from paraview import simple
 
@@ -12,10 +13,13 @@ def expect(what, got, wanted):
 
 
 view = simple.CreateView("RenderView")
-for source in (simple.Sphere(), simple.Wavelet()):  # polygonal and image data
+wavelet = simple.Wavelet()
+for source in (simple.Sphere(), simple.AppendDatasets(Input=wavelet), wavelet):  # polygonal, unstructured, image
     display = simple.Show(source, view)
     types = display.GetProperty("Representation").Available
     expect("Lab Surface among %s's representation types" % source.GetXMLName(), "Lab Surface" in types, True)
+if failures:
+    raise AssertionError("test_plugin_loads: the plugin is not loaded: " + "; ".join(failures))
 display.SetRepresentationType("Lab Surface")
 expect("Representation", display.Representation, "Lab Surface")
 expect("LabShadingModel", display.LabShadingModel, "Blinn-Phong")
