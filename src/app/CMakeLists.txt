@@ -60,11 +60,10 @@ install(TARGETS lablight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # exit status, examples), so that its options are always the program's.
 find_program(HELP2MAN help2man REQUIRED)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/lablight.1
-  COMMAND ${HELP2MAN} --no-info --include=${CMAKE_CURRENT_SOURCE_DIR}/doc/lablight.h2m
-    --output=${CMAKE_CURRENT_BINARY_DIR}/lablight.1 $<TARGET_FILE:lablight>
-  # Left-adjusted: --light's long forms cannot be justified (lintian's groff-message).
-  COMMAND sed -i "/^\\.TH /a .ad l" ${CMAKE_CURRENT_BINARY_DIR}/lablight.1
-  DEPENDS lablight doc/lablight.h2m VERBATIM)
+  COMMAND ${CMAKE_COMMAND} -DHELP2MAN=${HELP2MAN} -DPROGRAM=$<TARGET_FILE:lablight>
+    -DINCLUDE=${CMAKE_CURRENT_SOURCE_DIR}/doc/lablight.h2m -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/lablight.1
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/doc/lablight-man.cmake
+  DEPENDS lablight doc/lablight.h2m doc/lablight-man.cmake VERBATIM)
 add_custom_target(lablight_man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/lablight.1)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lablight.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES doc/lablight.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
