@@ -3,10 +3,11 @@ python3-websocket): every request the page makes is recorded, scripts run in it,
 screenshot is taken. Names that resolve to no address: a page that needs the network fails."""
 import base64
 import json
-import re
+import os
 import shutil
 import subprocess
 import tempfile
+import time
 import urllib.request
 
 import websocket
@@ -20,14 +21,17 @@ class ChromiumPage:
              "--no-first-run", "--remote-debugging-port=0", "--remote-allow-origins=*",
              f"--user-data-dir={self.profile}", f"--window-size={width},{height}",
              "--host-resolver-rules=MAP * ~NOTFOUND", "about:blank"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        for line in self.browser.stderr:
-            found = re.search(r"DevTools listening on ws://([^/]+)/", line)
-            if found:
-                break
-        else:
-            raise RuntimeError("chromium started no DevTools endpoint")
-        targets = json.load(urllib.request.urlopen(f"http://{found.group(1)}/json/list"))
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        # Chromium names the port it chose in the profile (never read from a pipe it could fill).
+        port_file = os.path.join(self.profile, "DevToolsActivePort")
+        deadline = time.monotonic() + 60
+        while not (os.path.exists(port_file) and "\n" in open(port_file).read()):
+            if self.browser.poll() is not None or time.monotonic() > deadline:
+                self.browser.kill()
+                raise RuntimeError("chromium started no DevTools endpoint")
+            time.sleep(0.1)
+        port = open(port_file).read().split("\n")[0]
+        targets = json.load(urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list"))
         page = next(t for t in targets if t["type"] == "page")
         self.socket = websocket.create_connection(page["webSocketDebuggerUrl"], timeout=60)
         self.calls, self.events = 0, []
