@@ -25,5 +25,9 @@ embed/lablight_embed embed.png
 python3 "$source/tests/support/check_png.py" embed.png 640 480
 LABLIGHT_TEST_BACKEND=egl python3 "$source/tests/package/test_python.py" "$work"
 man -w lablight
+# No RUNPATH anywhere: the libraries are found in the multiarch folder.
+for file in /usr/bin/lablight /usr/lib/*/liblablight-*.so.* /usr/lib/python3/dist-packages/lablight/*.so; do
+  ! readelf -d "$file" | grep -qE 'RPATH|RUNPATH' || { echo "$file: has a RUNPATH" >&2; exit 1; }
+done
 test -f /usr/share/bash-completion/completions/lablight
 echo "test_installed_debs.sh: $(ls "$debs"/*.deb | wc -l) packages installed and used"
