@@ -4,9 +4,8 @@
     import lablight
     lablight.vtkLabShading.Apply(renderer, lablight.vtkLabShading.BlinnPhong)
 
-The EGL window starts whatever was imported first (it initialises GLEW itself). The OSMesa
-window needs LabLight's lookup of the GL entry points to be the one VTK's GLEW binds: import
-lablight before vtk there, with libOSMesa.so.8 preloaded.
+The headless windows start whichever of vtk and lablight was imported first; the OSMesa window
+needs libOSMesa.so.8 preloaded (LD_PRELOAD=libOSMesa.so.8).
 """
 from .LabLightContext import *  # noqa: F401,F403
 from .LabLightShading import *  # noqa: F401,F403

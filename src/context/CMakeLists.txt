@@ -7,9 +7,9 @@ vtk_module_add_module(LabLight::Context
     vtkLabEGLRenderWindow.cxx
     vtkLabHeadlessRenderWindow.cxx
     vtkLabOSMesaRenderWindow.cxx
-    private/LabOSMesaProcAddress.cxx
+    private/LabGlewLookup.cxx
   HEADERS vtkLabEGLRenderWindow.h vtkLabHeadlessRenderWindow.h vtkLabOSMesaRenderWindow.h
   NOWRAP_HEADERS LabAntiAliasing.h LabBackend.h LabOSMesa.h LabSnapshot.h)
-# The interposition of GLX's entry-point lookup (private/) is not installed.
+# GLEW's entry-point lookup under OSMesa (private/) is not installed.
 vtk_module_include(LabLight::Context PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private ${OSMESA_INCLUDE_DIR})
 vtk_module_link(LabLight::Context PRIVATE OpenGL::EGL X11::X11 ${CMAKE_DL_LIBS})

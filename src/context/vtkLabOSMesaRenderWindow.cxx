@@ -1,5 +1,6 @@
 #include "vtkLabOSMesaRenderWindow.h"
 
+#include "LabGlewLookup.h"
 #include "LabOSMesa.h"
 
 #include <vtkObjectFactory.h>
@@ -55,6 +56,10 @@ bool vtkLabOSMesaRenderWindow::CreateContext(std::string& why)
   {
     why = std::string(lablight::osmesaLibrary) +
       " is not preloaded (start the program with LD_PRELOAD=" + lablight::osmesaLibrary + ")";
+    return false;
+  }
+  if (!lablight::routeGlewLookupsToOSMesa(why))
+  {
     return false;
   }
   const int attributes[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8, OSMESA_PROFILE,

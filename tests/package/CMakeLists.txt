@@ -1,14 +1,21 @@
-# The Python module from the build tree, on the two headless backends, DISPLAY unset.
+# The Python module from the build tree, on the two headless backends, DISPLAY unset, with
+# vtk imported first (test_python.BACKEND) and lablight first (test_python.BACKEND.lablight_first).
 foreach(backend egl osmesa)
   set(environment PYTHONPATH=${PROJECT_BINARY_DIR}/${LABLIGHT_PYTHON_DESTINATION}
     LABLIGHT_TEST_BACKEND=${backend})
   if(backend STREQUAL "osmesa")
     list(APPEND environment LD_PRELOAD=libOSMesa.so.8)
   endif()
-  add_test(NAME test_python.${backend}
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py ${PROJECT_BINARY_DIR}/tests)
-  set_tests_properties(test_python.${backend} PROPERTIES
-    ENVIRONMENT "${environment}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  foreach(first vtk lablight)
+    set(name test_python.${backend})
+    if(first STREQUAL "lablight")
+      string(APPEND name .lablight_first)
+    endif()
+    add_test(NAME ${name}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py ${PROJECT_BINARY_DIR}/tests)
+    set_tests_properties(${name} PROPERTIES
+      ENVIRONMENT "${environment};LABLIGHT_TEST_IMPORT=${first}" ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  endforeach()
 endforeach()
 
 # lablight.testing on the build tree: it runs the build's lablight (bin/ beside lib/).
@@ -29,4 +36,5 @@ add_test(NAME test_image_helper COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_image_h
   ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/tests/image-helper ${Python3_EXECUTABLE} ${LABLIGHT_PYTHON_DESTINATION})
 
 # python3, the embed example and the shell scripts are not built with ASan: they load its runtime first.
-lablight_sanitize_tests(PRELOAD test_python.egl test_python.osmesa test_python_testing test_embed test_image_helper)
+lablight_sanitize_tests(PRELOAD test_python.egl test_python.osmesa test_python.egl.lablight_first
+  test_python.osmesa.lablight_first test_python_testing test_embed test_image_helper)

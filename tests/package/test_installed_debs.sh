@@ -24,6 +24,7 @@ cmake --build embed >/dev/null
 embed/lablight_embed embed.png
 python3 "$source/tests/support/check_png.py" embed.png 640 480
 LABLIGHT_TEST_BACKEND=egl python3 "$source/tests/package/test_python.py" "$work"
+LD_PRELOAD=libOSMesa.so.8 LABLIGHT_TEST_BACKEND=osmesa python3 "$source/tests/package/test_python.py" "$work"
 man -w lablight
 # No RUNPATH anywhere: the libraries are found in the multiarch folder.
 for file in /usr/bin/lablight /usr/lib/*/liblablight-*.so.* /usr/lib/python3/dist-packages/lablight/*.so; do

@@ -3,21 +3,22 @@ known quad of test_lab_lighting.cxx checked pixel by pixel against the lighting 
 by VTK and imported from a glTF file.
 
 Run by ctest with the Python of python3-vtk9, PYTHONPATH at the build tree's (or a staged
-install's) lablight package, LABLIGHT_TEST_BACKEND egl or osmesa, and an output folder.
+install's) lablight package, LABLIGHT_TEST_BACKEND egl or osmesa, LABLIGHT_TEST_IMPORT vtk (the
+default) or lablight for the module imported first, and an output folder.
 """
 import math
 import os
 import sys
 import unittest
 
-# vtk first, as nearly every VTK script does (the EGL window starts whatever came first); the
-# OSMesa window needs LabLight's GL entry-point lookup bound first (lablight/__init__.py).
-if os.environ.get("LABLIGHT_TEST_BACKEND") == "osmesa":
-    import lablight
+# vtk first, as nearly every VTK script does, or lablight first (LABLIGHT_TEST_IMPORT): the
+# headless windows start whichever came first.
+if os.environ.get("LABLIGHT_TEST_IMPORT", "vtk") == "vtk":
     import vtk  # noqa: F401
+    import lablight
 else:
-    import vtk  # noqa: F401
     import lablight
+    import vtk  # noqa: F401
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer, vtkWindowToImageFilter
@@ -30,7 +31,10 @@ TOLERANCE = 2.0
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tests", "support"))
 from lab_lighting_reference import shade  # noqa: E402
-OUTPUT_DIR = sys.argv.pop(1) if len(sys.argv) > 1 else "."
+# A folder of its own for each backend and import order, as ctest runs them side by side.
+OUTPUT_DIR = os.path.join(sys.argv.pop(1) if len(sys.argv) > 1 else ".", "python-%s-%s-first" % (
+    os.environ.get("LABLIGHT_TEST_BACKEND", "egl"), os.environ.get("LABLIGHT_TEST_IMPORT", "vtk")))
+os.makedirs(OUTPUT_DIR, exist_ok=True)
 
 
 def start_window():
