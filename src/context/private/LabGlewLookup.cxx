@@ -27,7 +27,11 @@ Proc osmesaFirst(const unsigned char* name)
   static const auto lookup = reinterpret_cast<GetProcAddress>(dlsym(RTLD_DEFAULT, "OSMesaGetProcAddress"));
   if (current && lookup && current())
   {
-    return lookup(reinterpret_cast<const char*>(name));
+    // GLX's own functions, which GLEW's glxewInit asks for too, OSMesa does not have.
+    if (Proc proc = lookup(reinterpret_cast<const char*>(name)))
+    {
+      return proc;
+    }
   }
   return boundBefore ? boundBefore(name) : nullptr;
 }
