@@ -37,6 +37,10 @@ add_library(LabLightApp STATIC
   scene/LabModels.cxx
   scene/LabScene.cxx
   scene/LabSceneBuilder.cxx
+  viewer/LabDecimatedCopies.cxx
+  viewer/LabFrameBudget.cxx
+  viewer/LabImageReduction.cxx
+  viewer/LabInteractiveFrames.cxx
   viewer/LabViewer.cxx
   viewer/vtkLabInteractorStyle.cxx
   vtkLabOutputWindow.cxx)

@@ -7,6 +7,7 @@
 #include "LabHugePageMalloc.h"
 #include "LabExitCode.h"
 #include "LabImageFile.h"
+#include "LabInteractiveFrames.h"
 #include "LabOSMesa.h"
 #include "LabOptions.h"
 #include "LabReference.h"
@@ -292,6 +293,9 @@ int run(int argc, char** argv, WindowCache* windows = nullptr)
   style->SetViewer(&viewer);
   interactor->SetInteractorStyle(style);
   interactor->SetRenderWindow(window);
+  LabInteractiveFrames frames(interactor, renderer, viewer.overlay(), InteractionSettings{});
+  frames.setFrameObserver([&viewer](double ms) { viewer.frameDrawn(ms); });
+  style->SetFrames(&frames);
   window->Render();
   interactor->Start();
   return exitcode::done;

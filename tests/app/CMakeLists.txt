@@ -112,4 +112,12 @@ add_test(NAME test_completion COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOUR
 add_test(NAME test_report_browser COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_report_browser.py
   $<TARGET_FILE:lablight> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/out)
 
+# Interactive frames while the camera moves, the still frame as --output's (docs/interaction.md).
+lablight_add_test_program(test_interactive_frames test_interactive_frames.cxx)
+target_link_libraries(test_interactive_frames PRIVATE LabLightApp)
+add_dependencies(test_interactive_frames lablight)
+add_test(NAME test_interactive_frames COMMAND ${LABLIGHT_XVFB} $<TARGET_FILE:test_interactive_frames>)
+set_tests_properties(test_interactive_frames PROPERTIES RESOURCE_LOCK xvfb)
+
 lablight_sanitize_tests()
+

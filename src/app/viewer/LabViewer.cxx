@@ -15,6 +15,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -240,6 +241,14 @@ std::string LabViewer::legend() const
     const std::string by = this->scalars();
     text << "\ncolour: " << (by.empty() ? std::string("none") : by + " (" + colormapName(this->colormap()) + ")");
   }
+  if (this->FrameRateShown)
+  {
+    std::ostringstream rate;
+    rate.setf(std::ios::fixed);
+    rate.precision(1);
+    rate << this->framesPerSecond();
+    text << "\n" << (this->FrameMs.empty() ? std::string("-") : rate.str()) << " fps";
+  }
   text << "\nH: keys";
   return text.str();
 }
@@ -260,6 +269,7 @@ const char* LabViewer::keyHelp()
          "V        scalar bar on / off\n"
          "R        reset the camera\n"
          "S        save a screenshot\n"
+         "Z        frames a second on / off\n"
          "H        this help\n"
          "Q        quit";
 }
@@ -270,8 +280,13 @@ void LabViewer::showOverlays()
   styleText(this->Help, 1);
   this->Help->SetInput(keyHelp());
   this->Help->SetVisibility(false);
-  this->Renderer->AddActor2D(this->Legend);
-  this->Renderer->AddActor2D(this->Help);
+  vtkRenderWindow* window = this->Renderer->GetRenderWindow();
+  window->SetNumberOfLayers(std::max(2, window->GetNumberOfLayers()));
+  this->Overlay->SetLayer(1);
+  this->Overlay->InteractiveOff(); // the mouse moves the scene's camera
+  window->AddRenderer(this->Overlay);
+  this->Overlay->AddActor2D(this->Legend);
+  this->Overlay->AddActor2D(this->Help);
   this->Legend->SetInput(this->legend().c_str());
 }
 
@@ -284,6 +299,40 @@ void LabViewer::toggleHelp()
 bool LabViewer::helpShown() const
 {
   return this->Help->GetVisibility();
+}
+
+void LabViewer::toggleFrameRate()
+{
+  this->FrameRateShown = !this->FrameRateShown;
+  this->refresh();
+}
+
+void LabViewer::frameDrawn(double ms)
+{
+  constexpr size_t remembered = 10; // a steady figure, still one that follows a change within a second
+  this->FrameMs.push_back(ms);
+  if (this->FrameMs.size() > remembered)
+  {
+    this->FrameMs.pop_front();
+  }
+  if (this->FrameRateShown)
+  {
+    this->refresh();
+  }
+}
+
+double LabViewer::framesPerSecond() const
+{
+  if (this->FrameMs.empty())
+  {
+    return 0;
+  }
+  double total = 0;
+  for (double ms : this->FrameMs)
+  {
+    total += ms;
+  }
+  return 1000.0 * this->FrameMs.size() / total;
 }
 
 void LabViewer::relook(const std::function<void(DataLook&)>& change)

@@ -8,11 +8,11 @@
 #include "LabShadingModel.h"
 
 #include <vtkNew.h>
+#include <vtkRenderer.h>
 #include <vtkTextActor.h>
 
+#include <deque>
 #include <string>
-
-class vtkRenderer;
 
 namespace lablight
 {
@@ -65,10 +65,19 @@ public:
   /// The legend shown in a corner: the model, the maps, and each light.
   std::string legend() const;
   static const char* keyHelp();
-  /// Adds the legend and the (hidden) key help to the renderer.
+  /// Adds the legend and the (hidden) key help to an overlay renderer, a layer above the
+  /// scene's, so that the scene's picture can be drawn smaller and stretched under them.
   void showOverlays();
+  vtkRenderer* overlay() const { return this->Overlay; }
   void toggleHelp();
   bool helpShown() const;
+
+  /// The frame rate in the legend: the mean of the last frames' times (frameDrawn).
+  void toggleFrameRate();
+  bool frameRateShown() const { return this->FrameRateShown; }
+  void frameDrawn(double ms);
+  /// Frames a second over the last frames, 0 before the first.
+  double framesPerSecond() const;
 
 private:
   void refresh(); // writes the legend again
@@ -83,8 +92,11 @@ private:
   bool Maps;
   std::vector<int> Rows; // per light: its Ogre3D row, -1 for custom coefficients
   int Selected = -1;
+  vtkNew<vtkRenderer> Overlay;
   vtkNew<vtkTextActor> Legend;
   vtkNew<vtkTextActor> Help;
+  bool FrameRateShown = false;
+  std::deque<double> FrameMs; // the last frames' times
 };
 }
 

@@ -1,5 +1,6 @@
 #include "vtkLabInteractorStyle.h"
 
+#include "LabInteractiveFrames.h"
 #include "LabViewer.h"
 
 #include <vtkObjectFactory.h>
@@ -15,6 +16,7 @@ void vtkLabInteractorStyle::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Viewer: " << static_cast<const void*>(this->Viewer) << "\n";
   os << indent << "Messages: " << (this->Messages ? "given" : "stderr") << "\n";
+  os << indent << "Frames: " << (this->Frames ? "interactive while moving" : "all full") << "\n";
 }
 
 namespace
@@ -106,15 +108,82 @@ std::function<void()> vtkLabInteractorStyle::ActionFor(const std::string& key)
   {
     return [&viewer] { viewer.toggleHelp(); };
   }
+  if (key == "z")
+  {
+    return [&viewer] { viewer.toggleFrameRate(); };
+  }
   return {};
+}
+
+namespace
+{
+// The keys that move a light, repeated while held: interactive frames, as the camera's.
+bool movesALight(const std::string& key)
+{
+  for (const char* moving : { "Left", "Right", "Up", "Down", "Prior", "Next" })
+  {
+    if (key == moving)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+void vtkLabInteractorStyle::Moved()
+{
+  if (this->Frames)
+  {
+    this->Frames->moved();
+  }
+}
+
+void vtkLabInteractorStyle::Rotate()
+{
+  this->Moved();
+  this->Superclass::Rotate();
+}
+
+void vtkLabInteractorStyle::Spin()
+{
+  this->Moved();
+  this->Superclass::Spin();
+}
+
+void vtkLabInteractorStyle::Pan()
+{
+  this->Moved();
+  this->Superclass::Pan();
+}
+
+void vtkLabInteractorStyle::Dolly()
+{
+  this->Moved();
+  this->Superclass::Dolly();
+}
+
+void vtkLabInteractorStyle::Dolly(double factor)
+{
+  this->Moved();
+  this->Superclass::Dolly(factor);
 }
 
 void vtkLabInteractorStyle::OnKeyPress()
 {
   if (this->Viewer)
   {
-    if (auto action = this->ActionFor(keyOf(this->Interactor)))
+    const std::string key = keyOf(this->Interactor);
+    if (auto action = this->ActionFor(key))
     {
+      if (this->Frames && key == "s")
+      {
+        this->Frames->stillNow(); // the screenshot is the full frame
+      }
+      if (movesALight(key))
+      {
+        this->Moved();
+      }
       action();
       this->Interactor->GetRenderWindow()->Render();
       return;
