@@ -31,6 +31,7 @@ constexpr ValueRange distance{ 0, huge };
 constexpr ValueRange cone{ 1e-3, 89.9 };     // a spot light's cones, degrees from its axis
 constexpr ValueRange pixels{ 0.1, 1000 };    // a data object's point size and line width
 constexpr ValueRange shininess{ 0, 100000 }; // a material's Ns
+constexpr ValueRange frameBudget{ 1, 1000 }; // the viewer's interactive frame, ms
 }
 
 /// A number as the messages write it (the stream's default: 1e+09, 0.001).

@@ -60,6 +60,7 @@ Scene sceneOf(const Options& options)
   given.antiAliasing = options.antiAliasing;
   given.shadowResolution = options.shadowResolution;
   given.shadowKernel = options.shadowKernel;
+  given.interaction = options.interaction;
   if (!options.lights.empty())
   {
     given.lights = options.lights;
@@ -293,7 +294,15 @@ int run(int argc, char** argv, WindowCache* windows = nullptr)
   style->SetViewer(&viewer);
   interactor->SetInteractorStyle(style);
   interactor->SetRenderWindow(window);
-  LabInteractiveFrames frames(interactor, renderer, viewer.overlay(), InteractionSettings{});
+  InteractionSettings settings;
+  settings.frameBudgetMs = scene.interaction.frameBudgetMs.value_or(settings.frameBudgetMs);
+  settings.imageReduction = scene.interaction.imageReduction.value_or(settings.imageReduction);
+  settings.decimation = scene.interaction.decimation.value_or(settings.decimation);
+  if (scene.interaction.fps.value_or(false))
+  {
+    viewer.toggleFrameRate();
+  }
+  LabInteractiveFrames frames(interactor, renderer, viewer.overlay(), settings);
   frames.setFrameObserver([&viewer](double ms) { viewer.frameDrawn(ms); });
   style->SetFrames(&frames);
   window->Render();

@@ -130,6 +130,8 @@ TEST(App, BadOptionsAreOneLineAndExitTwo)
   expectFailure(
     { "--light", "dir:0,-1e10,0" }, 2, "--light 'dir:0,-1e10,0': direction: -1e+10 is out of range [-1e+09, 1e+09]");
   expectFailure({ "--camera-position", "0,1e308,0" }, 2, "--camera-position: 1e+308 is out of range [-1e+09, 1e+09]");
+  expectFailure({ "--frame-budget", "0" }, 2, "--frame-budget: 0 is out of range [1, 1000]");
+  expectFailure({ "--frame-budget", "fast" }, 2, "--frame-budget: expected a number, got 'fast'");
   expectFailure({ "--frobnicate" }, 2, "The following argument was not expected: --frobnicate (see --help)");
 }
 

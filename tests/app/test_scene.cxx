@@ -140,6 +140,9 @@ TEST_F(SceneFile, EveryMistakeNamesTheFileAndTheKeyPath)
     { R"({"lights": [{"type": "spot", "position": [0,0,0], "direction": [0,-1,0], "outer_cone": 90}]})",
       "lights[0].outer_cone: 90 is out of range [0.001, 89.9]" },
     { R"({"shadow_kernel": 4})", "shadow_kernel: expected 1, 3, 5 or 7" },
+    { R"({"interaction": {"frame_budget": 0}})", "interaction.frame_budget: 0 is out of range [1, 1000]" },
+    { R"({"interaction": {"decimation": "no"}})", "interaction.decimation: expected true or false, got string" },
+    { R"({"interaction": {"budget": 40}})", "interaction.budget: unknown key" },
     { R"({"shadow_resolution": 8})", "shadow_resolution: 8 is out of range [16, 16384]" },
     { R"({"lights": [{"position": [0,0,0]}]})", "lights[0].type: missing key" },
     { R"({"lights": [{"type": "point"}]})", "lights[0].position: missing key" },
@@ -253,6 +256,24 @@ TEST(LightOption, ReadsSpotLights)
   const LightParameters soft = lablight::parseLightOption("spot:0,0,0:dir=0,0,-1");
   EXPECT_EQ(soft.innerCone, lablight::defaultInnerCone);
   EXPECT_EQ(soft.outerCone, lablight::defaultOuterCone);
+}
+
+TEST_F(SceneFile, ReadsTheInteractionAndTheOptionsWinOverIt)
+{
+  lablight::Scene scene = this->load(
+    R"({"interaction": {"frame_budget": 25, "image_reduction": false, "decimation": true, "fps": true}})");
+  EXPECT_EQ(scene.interaction.frameBudgetMs, 25);
+  EXPECT_EQ(scene.interaction.imageReduction, false);
+  EXPECT_EQ(scene.interaction.decimation, true);
+  EXPECT_EQ(scene.interaction.fps, true);
+  EXPECT_FALSE(this->load("{}").interaction.frameBudgetMs) << "none given: the viewer's default";
+  lablight::Scene given;
+  given.interaction.frameBudgetMs = 60;
+  given.interaction.decimation = false;
+  lablight::overlaySettings(scene, given);
+  EXPECT_EQ(scene.interaction.frameBudgetMs, 60);
+  EXPECT_EQ(scene.interaction.decimation, false);
+  EXPECT_EQ(scene.interaction.imageReduction, false) << "not given: the scene's";
 }
 
 TEST_F(SceneFile, ReadsSpotLightsAndShadowsOfEveryLight)

@@ -120,6 +120,10 @@ struct Texts
   std::string material;
   std::string iso;
   std::string isoArray;
+  std::string frameBudget;
+  bool noImageReduction = false;
+  bool noDecimation = false;
+  bool fps = false;
 };
 
 std::int64_t parseMaxTexturePixels(const std::string& text)
@@ -375,6 +379,22 @@ void convert(const Texts& texts, Options& options)
     }
   }
   checkCamera(options.camera);
+  if (!texts.frameBudget.empty())
+  {
+    options.interaction.frameBudgetMs = parseNumber("--frame-budget", texts.frameBudget, range::frameBudget);
+  }
+  if (texts.noImageReduction)
+  {
+    options.interaction.imageReduction = false;
+  }
+  if (texts.noDecimation)
+  {
+    options.interaction.decimation = false;
+  }
+  if (texts.fps)
+  {
+    options.interaction.fps = true;
+  }
   ReferenceSettings& reference = options.referenceSettings;
   const auto metric = parseMetric(texts.referenceMetric);
   if (!metric)
@@ -494,6 +514,11 @@ std::optional<int> parseOptions(int argc, char** argv, Options& options)
   app.add_option("--camera-view-up", texts.cameraViewUp, "camera view up X,Y,Z");
   app.add_option("--camera-view-angle", texts.cameraViewAngle, "camera view angle in degrees");
   app.add_option("--up", texts.up, "the default view's up axis: +x, -x, +y (default), -y, +z or -z");
+  app.add_option("--frame-budget", texts.frameBudget,
+    "the window's frames while the camera moves aim at this many ms, 1 to 1000 (default 40)");
+  app.add_flag("--no-image-reduction", texts.noImageReduction, "moving frames at the window's full size");
+  app.add_flag("--no-decimation", texts.noDecimation, "no lighter copies of large meshes while moving");
+  app.add_flag("--fps", texts.fps, "show the frames per second in the legend (key Z)");
   app.add_option(
     "--reference", options.reference, "compare the render with this baseline PNG; exit 4 when they differ");
   app.add_option("--reference-metric", texts.referenceMetric, "how to compare: vtk, ssim or pixels")

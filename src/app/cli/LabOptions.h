@@ -36,6 +36,7 @@ struct Options
   std::vector<LightParameters> lights; // given: they replace the scene's
   CameraSpec camera;                   // each part given replaces the scene's
   DataLook look;                       // each part given replaces every data object's
+  InteractionSpec interaction;         // each part given replaces the scene's
   std::string reference;               // a baseline PNG to compare the render with
   ReferenceSettings referenceSettings; // its threshold is the metric's default unless given
   std::int64_t maxTexturePixels = vtkLabOBJImporter::DefaultMaxTexturePixels; // a larger map is refused

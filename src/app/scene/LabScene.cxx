@@ -279,6 +279,27 @@ void readObject(const Checked& node, const fs::path& folder, Scene& scene)
   scene.objects.push_back(object);
 }
 
+void readInteraction(const Checked& node, InteractionSpec& interaction)
+{
+  node.onlyKeys({ "frame_budget", "image_reduction", "decimation", "fps" });
+  if (node.has("frame_budget"))
+  {
+    interaction.frameBudgetMs = node.at("frame_budget").number(range::frameBudget);
+  }
+  if (node.has("image_reduction"))
+  {
+    interaction.imageReduction = node.at("image_reduction").boolean();
+  }
+  if (node.has("decimation"))
+  {
+    interaction.decimation = node.at("decimation").boolean();
+  }
+  if (node.has("fps"))
+  {
+    interaction.fps = node.at("fps").boolean();
+  }
+}
+
 void readCamera(const Checked& node, CameraSpec& camera)
 {
   node.onlyKeys({ "position", "focal_point", "view_up", "view_angle", "up" });
@@ -368,7 +389,7 @@ Scene loadScene(const std::string& path)
   const json document = readJsonFile(path);
   const Checked root(document, "", path);
   root.onlyKeys({ "version", "description", "camera", "background", "shading", "color_space", "anti_aliasing", "lights",
-    "shadow_resolution", "shadow_kernel", "objects" });
+    "shadow_resolution", "shadow_kernel", "interaction", "objects" });
   if (root.has("version") && root.at("version").integer(0, 1000) != 1)
   {
     root.at("version").fail("unsupported version (this lablight reads version 1)");
@@ -410,6 +431,10 @@ Scene loadScene(const std::string& path)
     {
       kernel.fail("expected 1, 3, 5 or 7");
     }
+  }
+  if (root.has("interaction"))
+  {
+    readInteraction(root.at("interaction"), scene.interaction);
   }
   if (root.has("lights"))
   {
@@ -476,5 +501,9 @@ void overlaySettings(Scene& scene, const Scene& given)
   replaceIfGiven(scene.lights, given.lights);
   replaceIfGiven(scene.shadowResolution, given.shadowResolution);
   replaceIfGiven(scene.shadowKernel, given.shadowKernel);
+  replaceIfGiven(scene.interaction.frameBudgetMs, given.interaction.frameBudgetMs);
+  replaceIfGiven(scene.interaction.imageReduction, given.interaction.imageReduction);
+  replaceIfGiven(scene.interaction.decimation, given.interaction.decimation);
+  replaceIfGiven(scene.interaction.fps, given.interaction.fps);
 }
 }

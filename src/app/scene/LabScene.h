@@ -49,6 +49,16 @@ struct CameraSpec
 /// The axis an up axis as F3D writes it stands for ("+x", "-x", ... "-z"); none for any other text.
 std::optional<Vec3> parseUpAxis(const std::string& name);
 
+/// What the viewer does while the camera moves (docs/interaction.md); a part left out
+/// keeps the viewer's default.
+struct InteractionSpec
+{
+  std::optional<double> frameBudgetMs; // an interactive frame's aim (default 40)
+  std::optional<bool> imageReduction;  // fewer pixels while moving (default on)
+  std::optional<bool> decimation;      // the large meshes' copies while moving (default on)
+  std::optional<bool> fps;             // the frame rate in the legend (default off)
+};
+
 struct Scene
 {
   CameraSpec camera; // a camera left out is reset to fit the scene
@@ -60,6 +70,7 @@ struct Scene
   bool shadowsForAll = false;                         // --shadows: every light casts them
   std::optional<int> shadowResolution;                // a directional or spot map's side (ShadowSettings)
   std::optional<int> shadowKernel;                    // the filter's side: 1, 3, 5 or 7
+  InteractionSpec interaction;                        // each part given replaces the default
   std::vector<ObjectSpec> objects;
   std::vector<ScatterSpec> scatters;
 };
@@ -80,8 +91,8 @@ Scene loadScene(const std::string& path);
 /// add up; a later file's camera parts, background, shading and lights replace earlier ones.
 Scene sceneFromFiles(const std::vector<std::string>& files);
 
-/// Replaces the scene's camera parts, background, shading, colour space, anti-aliasing and
-/// lights by those given.
+/// Replaces the scene's camera parts, background, shading, colour space, anti-aliasing,
+/// lights and interaction parts by those given.
 void overlaySettings(Scene& scene, const Scene& given);
 }
 

@@ -128,7 +128,7 @@ void LabDecimatedCopies::use(bool decimated)
     {
       mesh.copy->SetShadingModel(mesh.full->GetShadingModel()); // the look the keys gave it
       mesh.copy->SetColorSpace(mesh.full->GetColorSpace());
-      mesh.copy->SetUseMaps(mesh.full->GetUseMaps());
+      mesh.copy->SetUseMaps(false); // it has no texture coordinates to read them with
       mesh.actor->SetMapper(mesh.copy);
     }
     else if (!decimated && mesh.actor->GetMapper() == mesh.copy)

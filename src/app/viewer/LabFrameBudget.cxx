@@ -31,9 +31,13 @@ void LabFrameBudget::frameDrawn(double factor, double ms)
 
 void LabFrameBudget::stillDrawn(double ms)
 {
-  // A still frame starts the next motion's guess afresh: the scene or the view may have changed.
-  this->FullSizeMs.assign(1, ms);
-  this->choose();
+  // Only the first motion starts from a full frame: the last motion's frames, drawn as the
+  // next will be (the meshes' copies, the reduced size's fixed costs), guess it better.
+  if (this->FullSizeMs.empty())
+  {
+    this->FullSizeMs.assign(1, ms);
+    this->choose();
+  }
 }
 
 void LabFrameBudget::choose()

@@ -17,7 +17,7 @@ public:
   double factor() const { return this->Factor; }
   /// A frame drawn while moving took `ms` at `factor`.
   void frameDrawn(double factor, double ms);
-  /// A full-size still frame took `ms`: the first moving frame's guess, until one is drawn.
+  /// A full-size still frame took `ms`: the first motion's guess, until a moving frame is drawn.
   void stillDrawn(double ms);
 
   double budgetMs() const { return this->BudgetMs; }

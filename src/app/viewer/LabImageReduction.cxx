@@ -25,11 +25,7 @@ LabImageReduction::LabImageReduction(vtkRenderer* scene, vtkRenderer* overlay)
 LabImageReduction::~LabImageReduction()
 {
   this->Overlay->RemoveObserver(this->Observer);
-  this->setFactor(1);
-  if (this->Copy)
-  {
-    this->Copy->ReleaseGraphicsResources(this->Scene->GetRenderWindow());
-  }
+  this->setFactor(1); // the copy's framebuffer is the window's to release, with its context
 }
 
 void LabImageReduction::setFactor(double factor)
