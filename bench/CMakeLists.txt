@@ -33,10 +33,14 @@ target_compile_definitions(bench_shadows PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_
 lablight_add_benchmark(bench_scatter bench_scatter.cxx)
 target_link_libraries(bench_scatter PRIVATE LabLightApp)
 target_compile_definitions(bench_scatter PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The viewer's frames through an orbit, reduced against full (see its first comment)
+lablight_add_benchmark(bench_interaction bench_interaction.cxx)
+target_link_libraries(bench_interaction PRIVATE LabLightApp)
+target_compile_definitions(bench_interaction PRIVATE LABLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # bench/run --smoke: every benchmark with tiny sizes, and its report, so that the code stays
 # alive; the report must hold each comparison and curve (not a timed test).
-add_test(NAME bench.smoke COMMAND bash -c "'${PROJECT_SOURCE_DIR}/bench/run' --smoke '${PROJECT_BINARY_DIR}' && grep -q '^## triangles' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## shading at two resolutions' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## whole process: vtu' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## shadows on lab8' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## shadowed lights' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## copies$' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## copies, whole process' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## import$' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## point lights (small lamps' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## whole process: obj' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md'")
+add_test(NAME bench.smoke COMMAND bash -c "'${PROJECT_SOURCE_DIR}/bench/run' --smoke '${PROJECT_BINARY_DIR}' && grep -q '^## triangles' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## shading at two resolutions' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## whole process: vtu' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## shadows on lab8' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## shadowed lights' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## copies$' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## copies, whole process' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## import$' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## point lights (small lamps' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## whole process: obj' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md' && grep -q '^## interaction: an orbit' '${PROJECT_BINARY_DIR}/bench/smoke/summary.md'")
 set_tests_properties(bench.smoke PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:" RESOURCE_LOCK xvfb)
 
 # The import curve's smoke run (tiny files, untimed): its CSV is checked, not its times.

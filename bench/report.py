@@ -129,6 +129,20 @@ def whole(folder, path):
     return rows
 
 
+def interaction(path):
+    """interaction.csv's rows (scene, mode, median, p95) as Markdown, each scene's reduced
+    frames against its full ones."""
+    rows = {}
+    for row in csv.DictReader(path.open()):
+        rows.setdefault(row["scene"], {})[row["mode"]] = (float(row["median_ms"]), float(row["p95_ms"]))
+    out = ["\n## interaction: an orbit of the viewer, reduced against full\n",
+           "| scene | reduced median | reduced p95 | full median | full p95 | median ratio |", "|---|---|---|---|---|---|"]
+    for scene, modes in rows.items():
+        (rm, rp), (fm, fp) = modes["reduced"], modes["full"]
+        out.append(f"| {scene} | {rm:.1f} ms | {rp:.1f} ms | {fm:.1f} ms | {fp:.1f} ms | {rm / fm:.2f}x |")
+    return out
+
+
 def main():
     folder = Path(sys.argv[1])
     out = [f"# Benchmarks\n\n{machine()}\n"]
@@ -153,6 +167,8 @@ def main():
             points.setdefault(float(row[x]), {})[row[by]] = float(row[y])
         labels = sorted({label for values in points.values() for label in values})
         out += curve(folder, name, sorted(points.items()), labels, xlabel, ylabel)
+    if (folder / "interaction.csv").is_file():
+        out += interaction(folder / "interaction.csv")
     for path in sorted(folder.glob("whole-*.txt")):
         out += [f"\n## whole process: {path.stem[6:]}\n", "| | wall | CPU | peak memory | rounds |", "|---|---|---|---|---|"]
         out += whole(folder, path)
