@@ -11,11 +11,9 @@
 #include "LabAntiAliasing.h"
 #include "LabBackend.h"
 #include "LabFrameTimer.h"
-#include "LabInteractiveFrames.h"
 #include "LabScene.h"
 #include "LabSceneBuilder.h"
-#include "LabViewer.h"
-#include "vtkLabInteractorStyle.h"
+#include "LabViewerWindow.h"
 
 #include <vtkCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -84,14 +82,9 @@ public:
     this->Window->AddRenderer(this->Renderer);
     lablight::setAntiAliasing(this->Window, scene.antiAliasing.value_or(lablight::AntiAliasing::FXAA));
     this->Built = lablight::buildScene(scene, this->Renderer, lablight::quietImport());
-    this->Viewer = std::make_unique<lablight::LabViewer>(this->Renderer, this->Built, scene.camera);
-    this->Viewer->showOverlays();
-    this->Style->SetViewer(this->Viewer.get());
-    this->Interactor->SetInteractorStyle(this->Style);
-    this->Interactor->SetRenderWindow(this->Window);
-    this->Interactor->Initialize();
-    this->Frames = std::make_unique<lablight::LabInteractiveFrames>(
-      this->Interactor, this->Renderer, this->Viewer->overlay(), lablight::InteractionSettings{});
+    this->Opened = std::make_unique<lablight::LabViewerWindow>(
+      this->Renderer, this->Built, scene.camera, this->Interactor, lablight::InteractionSettings{});
+    this->Frames = &this->Opened->frames();
     const auto start = std::chrono::steady_clock::now();
     while (!this->Frames->copies().ready()) // made in the background while the user looks
     {
@@ -104,7 +97,7 @@ public:
   // `steps` positions of the drag, each timed; reduced or with every reduction off.
   Times drag(int steps, bool reduced)
   {
-    this->Style->SetFrames(reduced ? this->Frames.get() : nullptr);
+    this->Opened->style()->SetFrames(reduced ? this->Frames : nullptr);
     Times times;
     this->mouse(vtkCommand::LeftButtonPressEvent, 0);
     for (int i = 1; i <= steps; ++i)
@@ -137,10 +130,9 @@ private:
   vtkSmartPointer<vtkRenderWindow> Window;
   vtkNew<vtkRenderer> Renderer;
   vtkSmartPointer<vtkRenderWindowInteractor> Interactor;
-  vtkNew<vtkLabInteractorStyle> Style;
   lablight::BuiltScene Built;
-  std::unique_ptr<lablight::LabViewer> Viewer;
-  std::unique_ptr<lablight::LabInteractiveFrames> Frames;
+  std::unique_ptr<lablight::LabViewerWindow> Opened;
+  lablight::LabInteractiveFrames* Frames = nullptr;
   double CopiesMs = 0;
 };
 }

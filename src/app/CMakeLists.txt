@@ -42,6 +42,7 @@ add_library(LabLightApp STATIC
   viewer/LabImageReduction.cxx
   viewer/LabInteractiveFrames.cxx
   viewer/LabViewer.cxx
+  viewer/LabViewerWindow.cxx
   viewer/vtkLabInteractorStyle.cxx
   vtkLabOutputWindow.cxx)
 target_include_directories(LabLightApp PUBLIC

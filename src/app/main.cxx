@@ -7,16 +7,14 @@
 #include "LabHugePageMalloc.h"
 #include "LabExitCode.h"
 #include "LabImageFile.h"
-#include "LabInteractiveFrames.h"
 #include "LabOSMesa.h"
 #include "LabOptions.h"
 #include "LabReference.h"
 #include "LabRender.h"
 #include "LabSceneBuilder.h"
 #include "LabSnapshot.h"
-#include "LabViewer.h"
+#include "LabViewerWindow.h"
 #include "LabWindowCache.h"
-#include "vtkLabInteractorStyle.h"
 #include "vtkLabOutputWindow.h"
 
 #include <vtkImageData.h>
@@ -287,24 +285,8 @@ int run(int argc, char** argv, WindowCache* windows = nullptr)
     }
     return code;
   }
-  LabViewer viewer(renderer, std::move(built), scene.camera);
-  viewer.showOverlays();
   vtkNew<vtkRenderWindowInteractor> interactor;
-  vtkNew<vtkLabInteractorStyle> style;
-  style->SetViewer(&viewer);
-  interactor->SetInteractorStyle(style);
-  interactor->SetRenderWindow(window);
-  InteractionSettings settings;
-  settings.frameBudgetMs = scene.interaction.frameBudgetMs.value_or(settings.frameBudgetMs);
-  settings.imageReduction = scene.interaction.imageReduction.value_or(settings.imageReduction);
-  settings.decimation = scene.interaction.decimation.value_or(settings.decimation);
-  if (scene.interaction.fps.value_or(false))
-  {
-    viewer.toggleFrameRate();
-  }
-  LabInteractiveFrames frames(interactor, renderer, viewer.overlay(), settings);
-  frames.setFrameObserver([&viewer](double ms) { viewer.frameDrawn(ms); });
-  style->SetFrames(&frames);
+  LabViewerWindow viewer(renderer, std::move(built), scene.camera, interactor, interactionSettings(scene.interaction));
   window->Render();
   interactor->Start();
   return exitcode::done;

@@ -7,8 +7,8 @@
 #include "LabSceneBuilder.h"
 #include "LabShading.h"
 #include "LabTestSupport.h"
-#include "LabViewer.h"
-#include "vtkLabInteractorStyle.h"
+#include "LabViewerWindow.h"
+#include "vtkLabInstancedMapper.h"
 #include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
@@ -77,16 +77,10 @@ protected:
     const lablight::Scene scene = lablight::loadScene(labtest::sourcePath(scenePath));
     this->built = lablight::buildScene(scene, this->renderer, lablight::quietImport());
     this->addToScene();
-    this->viewer = std::make_unique<lablight::LabViewer>(this->renderer, this->built, scene.camera);
-    this->viewer->showOverlays();
-    this->style->SetViewer(this->viewer.get());
-    this->interactor->SetInteractorStyle(this->style);
-    this->interactor->SetRenderWindow(this->window);
-    this->interactor->Initialize();
-    this->frames = std::make_unique<lablight::LabInteractiveFrames>(
-      this->interactor, this->renderer, this->viewer->overlay(), settings);
-    this->frames->setFrameObserver([this](double ms) { this->viewer->frameDrawn(ms); });
-    this->style->SetFrames(this->frames.get());
+    this->opened =
+      std::make_unique<lablight::LabViewerWindow>(this->renderer, this->built, scene.camera, this->interactor, settings);
+    this->viewer = &this->opened->viewer();
+    this->frames = &this->opened->frames();
     this->watch->SetClientData(this);
     this->watch->SetCallback(
       [](vtkObject*, unsigned long, void* self, void*)
@@ -139,10 +133,10 @@ protected:
   vtkSmartPointer<vtkRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkLabTestInteractor> interactor;
-  vtkNew<vtkLabInteractorStyle> style;
   lablight::BuiltScene built;
-  std::unique_ptr<lablight::LabViewer> viewer;
-  std::unique_ptr<lablight::LabInteractiveFrames> frames;
+  std::unique_ptr<lablight::LabViewerWindow> opened;
+  lablight::LabViewer* viewer = nullptr;
+  lablight::LabInteractiveFrames* frames = nullptr;
   vtkNew<vtkCallbackCommand> watch;
   std::vector<Drawn> drawn;
 };
@@ -404,4 +398,30 @@ TEST_F(InteractiveFrames, ZShowsTheFrameRateAndHidesItAgain)
   this->interactor->InvokeEvent(vtkCommand::CharEvent);
   EXPECT_FALSE(this->viewer->frameRateShown());
   EXPECT_EQ(this->viewer->legend().find("fps"), std::string::npos);
+}
+
+TEST(DecimatedCopies, OnlyLargePlainMeshesGetOne)
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkSphereSource> sphere; // 2 x 400 x 398 triangles
+  sphere->SetThetaResolution(400);
+  sphere->SetPhiResolution(400);
+  vtkNew<vtkSphereSource> small;
+  vtkNew<vtkLabPolyDataMapper> large;
+  large->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkLabPolyDataMapper> light;
+  light->SetInputConnection(small->GetOutputPort());
+  vtkNew<vtkLabInstancedMapper> instanced; // a copy of one instance would hide the others
+  instanced->SetInputConnection(sphere->GetOutputPort());
+  for (vtkMapper* mapper : { static_cast<vtkMapper*>(large), static_cast<vtkMapper*>(light),
+         static_cast<vtkMapper*>(instanced) })
+  {
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+  }
+  lablight::LabDecimatedCopies copies(renderer);
+  ASSERT_EQ(copies.count(), 1u);
+  EXPECT_EQ(copies.actor(0)->GetMapper(), large.Get());
+  EXPECT_EQ(lablight::LabDecimatedCopies(renderer, 10).count(), 2u) << "the small sphere too, above 10 triangles";
 }

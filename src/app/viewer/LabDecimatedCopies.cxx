@@ -1,6 +1,7 @@
 #include "LabDecimatedCopies.h"
 
 #include "LabShading.h"
+#include "vtkLabInstancedMapper.h"
 #include "vtkLabPolyDataMapper.h"
 
 #include <vtkActor.h>
@@ -48,7 +49,7 @@ LabDecimatedCopies::LabDecimatedCopies(vtkRenderer* renderer, long long minTrian
     [&](vtkActor* actor)
     {
       auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper());
-      if (!mapper)
+      if (!mapper || vtkLabInstancedMapper::SafeDownCast(mapper)) // a copy of one instance would hide the rest
       {
         return;
       }

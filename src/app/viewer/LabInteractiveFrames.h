@@ -27,6 +27,7 @@ struct InteractionSettings
   bool imageReduction = true; // fewer pixels while moving
   bool decimation = true;     // the large meshes' copies while moving
   long long minTriangles = LabDecimatedCopies::defaultMinTriangles; // a mesh this large gets a copy
+  bool fps = false;           // the frame rate in the legend from the start
 };
 
 class LabInteractiveFrames
