@@ -16,6 +16,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
@@ -400,7 +401,7 @@ TEST_F(InteractiveFrames, ZShowsTheFrameRateAndHidesItAgain)
   EXPECT_EQ(this->viewer->legend().find("fps"), std::string::npos);
 }
 
-TEST(DecimatedCopies, OnlyLargePlainMeshesGetOne)
+TEST(DecimatedCopies, LargeMeshesGetOneAndInstancedOnesKeepTheirPlacements)
 {
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkSphereSource> sphere; // 2 x 400 x 398 triangles
@@ -411,8 +412,12 @@ TEST(DecimatedCopies, OnlyLargePlainMeshesGetOne)
   large->SetInputConnection(sphere->GetOutputPort());
   vtkNew<vtkLabPolyDataMapper> light;
   light->SetInputConnection(small->GetOutputPort());
-  vtkNew<vtkLabInstancedMapper> instanced; // a copy of one instance would hide the others
+  vtkNew<vtkLabInstancedMapper> instanced;
   instanced->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkMatrix4x4> placement;
+  instanced->AddInstance(placement);
+  placement->SetElement(0, 3, 4);
+  instanced->AddInstance(placement);
   for (vtkMapper* mapper : { static_cast<vtkMapper*>(large), static_cast<vtkMapper*>(light),
          static_cast<vtkMapper*>(instanced) })
   {
@@ -421,7 +426,18 @@ TEST(DecimatedCopies, OnlyLargePlainMeshesGetOne)
     renderer->AddActor(actor);
   }
   lablight::LabDecimatedCopies copies(renderer);
-  ASSERT_EQ(copies.count(), 1u);
+  ASSERT_EQ(copies.count(), 2u) << "the large sphere, plain and instanced";
   EXPECT_EQ(copies.actor(0)->GetMapper(), large.Get());
-  EXPECT_EQ(lablight::LabDecimatedCopies(renderer, 10).count(), 2u) << "the small sphere too, above 10 triangles";
+  while (!copies.ready())
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_FALSE(vtkLabInstancedMapper::SafeDownCast(copies.copyMapper(0)));
+  auto* instancedCopy = vtkLabInstancedMapper::SafeDownCast(copies.copyMapper(1));
+  ASSERT_TRUE(instancedCopy) << "drawn at each placement, as the full mesh";
+  ASSERT_EQ(instancedCopy->GetNumberOfInstances(), 2);
+  vtkNew<vtkMatrix4x4> second;
+  instancedCopy->GetInstance(1, second);
+  EXPECT_EQ(second->GetElement(0, 3), 4);
+  EXPECT_EQ(lablight::LabDecimatedCopies(renderer, 10).count(), 3u) << "the small sphere too, above 10 triangles";
 }

@@ -6,6 +6,7 @@
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkQuadricClustering.h>
@@ -40,6 +41,24 @@ vtkSmartPointer<vtkPolyData> cluster(vtkPolyData* mesh)
   normals->Update();
   return normals->GetOutput();
 }
+
+// A mapper of the same kind: an instanced mesh's copy is drawn at each of its placements.
+vtkSmartPointer<vtkLabPolyDataMapper> copyMapperOf(vtkLabPolyDataMapper* full)
+{
+  auto* instanced = vtkLabInstancedMapper::SafeDownCast(full);
+  if (!instanced)
+  {
+    return vtkSmartPointer<vtkLabPolyDataMapper>::New();
+  }
+  auto copy = vtkSmartPointer<vtkLabInstancedMapper>::New();
+  vtkNew<vtkMatrix4x4> placement;
+  for (vtkIdType i = 0; i < instanced->GetNumberOfInstances(); ++i)
+  {
+    instanced->GetInstance(i, placement);
+    copy->AddInstance(placement);
+  }
+  return copy;
+}
 }
 
 LabDecimatedCopies::LabDecimatedCopies(vtkRenderer* renderer, long long minTriangles)
@@ -49,7 +68,7 @@ LabDecimatedCopies::LabDecimatedCopies(vtkRenderer* renderer, long long minTrian
     [&](vtkActor* actor)
     {
       auto* mapper = vtkLabPolyDataMapper::SafeDownCast(actor->GetMapper());
-      if (!mapper || vtkLabInstancedMapper::SafeDownCast(mapper)) // a copy of one instance would hide the rest
+      if (!mapper)
       {
         return;
       }
@@ -108,7 +127,7 @@ bool LabDecimatedCopies::ready()
   for (size_t i = 0; i < this->Meshes.size(); ++i)
   {
     Mesh& mesh = this->Meshes[i];
-    mesh.copy = vtkSmartPointer<vtkLabPolyDataMapper>::New();
+    mesh.copy = copyMapperOf(mesh.full);
     mesh.copy->vtkPolyDataMapper::ShallowCopy(mesh.full); // its colouring settings, then its own input
     mesh.copy->SetInputData(copies[i]);
   }
