@@ -49,10 +49,13 @@ public:
   vtkWeakPointer<vtkRenderer> Renderer;
   lablight::LabLook Look;
 
-  // Before the props draw: the light counts and the maps are compiled in.
+  // Before the props draw: the light counts and the maps are compiled in. An actor that draws
+  // nothing (hidden, or its mapper given no input yet, as ParaView's representations that are
+  // not shown) is left until it does.
   void Execute(vtkObject*, unsigned long, void*) override
   {
-    if (!this->Actor || !this->Renderer)
+    vtkMapper* mapper = this->Actor ? this->Actor->GetMapper() : nullptr;
+    if (!mapper || !this->Renderer || !this->Actor->GetVisibility() || mapper->GetNumberOfInputConnections(0) == 0)
     {
       return;
     }
@@ -204,8 +207,10 @@ bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model
   shading->Actor = actor;
   shading->Renderer = renderer;
   shading->Look.model = model;
-  // Shaders first (priority 1), then the shadow maps and their uniforms (priority -1).
-  renderer->AddObserver(vtkCommand::StartEvent, shading, 1.0);
+  // Shaders first (priority -0.5), then the shadow maps and their uniforms (priority -1); both
+  // after the renderer's own start observers (priority 0), which may set its camera: ParaView's
+  // vtkSynchronizedRenderers gives each rank the first rank's camera there.
+  renderer->AddObserver(vtkCommand::StartEvent, shading, -0.5);
   vtkNew<vtkCallbackCommand> shadows;
   shadows->SetClientData(shading.Get());
   shadows->SetCallback(
