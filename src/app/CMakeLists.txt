@@ -37,7 +37,12 @@ add_library(LabLightApp STATIC
   scene/LabModels.cxx
   scene/LabScene.cxx
   scene/LabSceneBuilder.cxx
+  viewer/LabDecimatedCopies.cxx
+  viewer/LabFrameBudget.cxx
+  viewer/LabImageReduction.cxx
+  viewer/LabInteractiveFrames.cxx
   viewer/LabViewer.cxx
+  viewer/LabViewerWindow.cxx
   viewer/vtkLabInteractorStyle.cxx
   vtkLabOutputWindow.cxx)
 target_include_directories(LabLightApp PUBLIC

@@ -13,9 +13,8 @@
 #include "LabRender.h"
 #include "LabSceneBuilder.h"
 #include "LabSnapshot.h"
-#include "LabViewer.h"
+#include "LabViewerWindow.h"
 #include "LabWindowCache.h"
-#include "vtkLabInteractorStyle.h"
 #include "vtkLabOutputWindow.h"
 
 #include <vtkImageData.h>
@@ -59,6 +58,7 @@ Scene sceneOf(const Options& options)
   given.antiAliasing = options.antiAliasing;
   given.shadowResolution = options.shadowResolution;
   given.shadowKernel = options.shadowKernel;
+  given.interaction = options.interaction;
   if (!options.lights.empty())
   {
     given.lights = options.lights;
@@ -285,13 +285,8 @@ int run(int argc, char** argv, WindowCache* windows = nullptr)
     }
     return code;
   }
-  LabViewer viewer(renderer, std::move(built), scene.camera);
-  viewer.showOverlays();
   vtkNew<vtkRenderWindowInteractor> interactor;
-  vtkNew<vtkLabInteractorStyle> style;
-  style->SetViewer(&viewer);
-  interactor->SetInteractorStyle(style);
-  interactor->SetRenderWindow(window);
+  LabViewerWindow viewer(renderer, std::move(built), scene.camera, interactor, interactionSettings(scene.interaction));
   window->Render();
   interactor->Start();
   return exitcode::done;
