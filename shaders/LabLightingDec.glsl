@@ -6,9 +6,12 @@
 // LAB_INDEX_ROW, LAB_PHONG and
 // LAB_SRGB and LAB_LINEAR_FACTORS (0 or 1), and LAB_DECLARE_UNIFORMS when the uniforms are not VTK custom uniforms
 // (which VTK then declares itself); each map's sampler as LAB_DIFFUSE_MAP, LAB_SPECULAR_MAP,
-// LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one; LAB_SHADOWS, the shadow maps in use,
-// with each light's map in labDirShadow, labPointShadow and labSpotShadow (-1: none), and
-// LAB_SHADOW_MAP while a shadow map is drawn.
+// LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one, LAB_CUTOUT where they may cut the
+// surface out (only then may the shader discard: LabCutouts.h); LAB_SHADOWS, the shadow maps in use,
+// with each light's map in labDirShadow, labPointShadow and labSpotShadow (-1: none), the
+// filter's half side less half a texel LAB_SHADOW_RADIUS (0 to 3, a constant: llvmpipe unrolls
+// the taps' loops then, and lab8's shadowed frame costs 1.25 times its plain one, not 1.8),
+// and LAB_SHADOW_MAP while a shadow map is drawn.
 // Everything here compiles on its own: VTK's shaders that the lab does not light keep it unused.
 
 #if LAB_DECLARE_UNIFORMS
@@ -50,11 +53,10 @@ uniform sampler2DShadow labShadowAtlas;
 uniform mat4 labShadowMatrix[LAB_MAX_SHADOW_TILES]; // eye space to the atlas and the depth it holds
 uniform vec4 labShadowTile[LAB_MAX_SHADOW_TILES];   // each tile's texels in the atlas: min, max
 uniform vec3 labShadowAxis[LAB_MAX_SHADOW_TILES];   // the way each tile's view looks, eye space
-uniform vec4 labShadowMap[LAB_MAX_SHADOWS];         // first tile, texel width, kind (0 parallel, 1 spot, 2 cube)
+uniform vec4 labShadowMap[LAB_MAX_SHADOWS];         // first tile, texel width, 0, 0
 uniform vec3 labShadowPosition[LAB_MAX_SHADOWS];    // the light, eye space
 uniform mat3 labEyeToWorld;                         // a point light's faces are the world's axes
 uniform vec2 labShadowTexel;                        // one atlas texel
-uniform int labShadowRadius;                        // the filter's half side less half a texel: 0, 1, 2 or 3
 #endif
 #endif
 
@@ -144,17 +146,18 @@ vec2 labMapCoordinate(mat4 transform, vec2 tcoord)
 // comparisons, which together weigh the texels as a tent. Before the lookup P moves off its surface, along N as far as the
 // filter reaches sideways times the sine of the surface's tilt from the map's view (so that
 // the taps beside P, which see the surface nearer or farther, do not shadow it), and half a
-// texel towards the light, both in texels of the map where P falls.
-float labShadowLit(int s, vec3 P, vec3 N, vec3 L)
+// texel towards the light, both in texels of the map where P falls. The map's kind is a constant
+// of the caller (0 parallel, 1 spot, 2 a point light's cube), so each light reads only its own.
+float labShadowLit(int s, const int kind, vec3 P, vec3 N, vec3 L)
 {
   vec4 map = labShadowMap[s];
   int tile = int(map.x);
   float texel = map.y;
-  if (map.z > 0.5)
+  if (kind > 0)
   {
     vec3 fromLight = P - labShadowPosition[s];
     texel *= length(fromLight);
-    if (map.z > 1.5)
+    if (kind > 1)
     {
       vec3 d = labEyeToWorld * fromLight;
       vec3 a = abs(d);
@@ -163,11 +166,11 @@ float labShadowLit(int s, vec3 P, vec3 N, vec3 L)
   }
   float cosine = abs(dot(N, labShadowAxis[tile]));
   float sine = sqrt(max(1.0 - cosine * cosine, 0.0));
-  vec3 biased = P + texel * (N * ((float(labShadowRadius) + 1.0) * sine) + L * 0.5);
+  vec3 biased = P + texel * (N * ((float(LAB_SHADOW_RADIUS) + 1.0) * sine) + L * 0.5);
   vec4 c = labShadowMatrix[tile] * vec4(biased, 1.0);
   vec3 at = c.xyz / c.w;
   vec4 rect = labShadowTile[tile];
-  int taps = max(2 * labShadowRadius, 1);
+  const int taps = max(2 * LAB_SHADOW_RADIUS, 1);
   vec2 first = (0.5 - 0.5 * float(taps)) * labShadowTexel;
   float lit = 0.0;
   for (int y = 0; y < taps; ++y)

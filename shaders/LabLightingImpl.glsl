@@ -20,10 +20,12 @@
 #ifdef LAB_ALPHA_MAP
   labCutout = texture(LAB_ALPHA_MAP, labMapCoordinate(labAlphaTransform, tcoordVCVSOutput)).r;
 #endif
+#ifdef LAB_CUTOUT
   if (labCutout < 0.5)
   {
     discard; // a cut-out: leaves, fences, decals
   }
+#endif
 #ifdef LAB_SHADOW_MAP
   gl_FragData[0] = vec4(0.0, 0.0, 0.0, 1.0); // a shadow map keeps the depth alone (VTK discards alpha 0)
 #else
@@ -41,7 +43,7 @@
 #if LAB_SHADOWS > 0
     if (labDirShadow[i] >= 0) // a branch, not a select: a light without a map never reads one
     {
-      lit *= labShadowLit(labDirShadow[i], labP, labN, L);
+      lit *= labShadowLit(labDirShadow[i], 0, labP, labN, L);
     }
 #endif
     labAddLight(labTerms, L, labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i], lit, labN, labV, labN_s);
@@ -57,7 +59,7 @@
 #if LAB_SHADOWS > 0
     if (labPointShadow[i] >= 0)
     {
-      lit = labShadowLit(labPointShadow[i], labP, labN, toLight / d);
+      lit = labShadowLit(labPointShadow[i], 2, labP, labN, toLight / d);
     }
 #endif
     labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labDecode(labPointColour[i]),
@@ -83,7 +85,7 @@
 #if LAB_SHADOWS > 0
     if (position.w >= 0.0)
     {
-      lit = labShadowLit(int(position.w), labP, labN, toLight / d);
+      lit = labShadowLit(int(position.w), 2, labP, labN, toLight / d);
     }
 #endif
     labAddLight(labTerms, toLight / d, labAttenuation(k.xyz, d) * labDecode(colour.rgb), colour.a, k.w, lit, labN,
@@ -99,7 +101,7 @@
 #if LAB_SHADOWS > 0
     if (labSpotShadow[i] >= 0)
     {
-      lit *= labShadowLit(labSpotShadow[i], labP, labN, L);
+      lit *= labShadowLit(labSpotShadow[i], 1, labP, labN, L);
     }
 #endif
     labAddLight(labTerms, L, labAttenuation(labSpotAttenuation[i], d) * labDecode(labSpotColour[i]), labSpotAmbient[i],

@@ -20,6 +20,7 @@ vtk_module_add_module(LabLight::Shading
     vtkLabLight.cxx
     vtkLabPolyDataMapper.cxx
     vtkLabShading.cxx
+    private/LabCutouts.cxx
     private/LabLightRig.cxx
     private/LabReplacementChecks.cxx
     private/LabShaderCode.cxx

@@ -28,6 +28,7 @@ public:
   struct Primitive
   {
     lablight::LightRig BuiltFor; // the lights its shader was written for
+    lablight::LabMaps BuiltMaps; // and the maps (a map's texels can change whether it cuts out)
     bool Lit = false;            // whether the lab's code replaced VTK's lit colour
   };
   std::map<const vtkOpenGLHelper*, Primitive> Primitives;
@@ -100,9 +101,11 @@ bool vtkLabPolyDataMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkR
   bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, actor);
   this->Internals->Rig = lablight::eyeSpaceLights(ren);
   auto& primitive = this->Internals->Primitives[&cellBO];
-  rebuild =
-    rebuild || cellBO.ShaderSourceTime < this->SettingsTime || !primitive.BuiltFor.sameShaderAs(this->Internals->Rig);
+  const lablight::LabMaps maps = this->MapsOf(actor);
+  rebuild = rebuild || cellBO.ShaderSourceTime < this->SettingsTime ||
+    !primitive.BuiltFor.sameShaderAs(this->Internals->Rig) || primitive.BuiltMaps != maps;
   primitive.BuiltFor = this->Internals->Rig;
+  primitive.BuiltMaps = maps;
   return rebuild;
 }
 

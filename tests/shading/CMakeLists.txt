@@ -31,6 +31,12 @@ target_link_libraries(test_many_lights PRIVATE LabLightingReference LabLightApp)
 target_include_directories(test_many_lights PRIVATE ${PROJECT_SOURCE_DIR}/src/shading/private)
 lablight_add_backend_test(test_many_lights)
 
+# The cut-outs' discard only where a map can cut out (their private header).
+lablight_add_test_program(test_cutouts test_cutouts.cxx)
+target_link_libraries(test_cutouts PRIVATE LabLightingReference) # the checker texture
+target_include_directories(test_cutouts PRIVATE ${PROJECT_SOURCE_DIR}/src/shading/private)
+lablight_add_backend_test(test_cutouts)
+
 # The lab's shadows against ray-cast visibility, and the maps' life (their private header).
 lablight_add_test_program(test_shadows test_shadows.cxx)
 target_link_libraries(test_shadows PRIVATE LabFeatureScene)

@@ -1,6 +1,7 @@
 #include "LabLightRig.h"
 
 #include "LabLights.h"
+#include "vtkLabShadowMaps.h"
 
 #include <vtkCamera.h>
 #include <vtkLightCollection.h>
@@ -157,6 +158,7 @@ LightRig lightsThrough(vtkRenderer* renderer, vtkMatrix4x4* view)
       lights.push_back(eye);
     }
   }
+  rig.shadowRadius = rig.shadowMaps > 0 ? vtkLabShadowMaps::Of(renderer)->GetSettings().kernel / 2 : 0;
   return rig;
 }
 }

@@ -22,17 +22,19 @@ struct LightRig
   std::vector<int> directionalSlots;
   std::vector<int> spotSlots;
 
-  int shadowMaps = 0; // the lights with a shadow map (LightParameters::shadowMap numbers them)
+  int shadowMaps = 0;   // the lights with a shadow map (LightParameters::shadowMap numbers them)
+  int shadowRadius = 0; // their filter's half side (ShadowSettings::kernel / 2), compiled in
 
   bool empty() const { return directional.empty() && point.empty() && spot.empty(); }
   /// The point lights the shader takes as uniforms, or -1 where it reads them from textures.
   int unrolledPointLights() const { return int(point.size()) <= maxUnrolledPointLights ? int(point.size()) : -1; }
-  /// What the shader's code depends on: the unrolled point lights, the other lights' slots
-  /// and which lights have which shadow map.
+  /// What the shader's code depends on: the unrolled point lights, the other lights' slots,
+  /// which lights have which shadow map and their filter.
   bool sameShaderAs(const LightRig& other) const
   {
     return unrolledPointLights() == other.unrolledPointLights() && directionalSlots == other.directionalSlots &&
-      spotSlots == other.spotSlots && shadowMaps == other.shadowMaps && shadowMapsOf() == other.shadowMapsOf();
+      spotSlots == other.spotSlots && shadowMaps == other.shadowMaps && shadowRadius == other.shadowRadius &&
+      shadowMapsOf() == other.shadowMapsOf();
   }
   /// Each light's shadow map (-1 none), directional, unrolled point and spot lights in turn.
   std::vector<int> shadowMapsOf() const;

@@ -1,4 +1,5 @@
 #include "LabShaderCode.h"
+#include "LabCutouts.h"
 
 #include "LabLightingDec.h"
 #include "LabLightingImpl.h"
@@ -110,6 +111,7 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
     define("LAB_LINEAR_FACTORS", settings.linearFactors ? "1" : "0") +
     define("LAB_DECLARE_UNIFORMS", settings.declareUniforms ? "1" : "0") +
     define("LAB_SHADOWS", std::to_string(rig.shadowMaps)) +
+    define("LAB_SHADOW_RADIUS", std::to_string(rig.shadowRadius)) +
     define("LAB_MAX_SHADOWS", std::to_string(maxShadowedLights)) +
     define("LAB_MAX_SHADOW_TILES", std::to_string(maxShadowTiles));
   // Each light's shadow map, -1 none: constants, so that a light without one costs nothing.
@@ -133,6 +135,7 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
   {
     code += sampler->empty() ? "" : define(name, *sampler);
   }
+  code += maps.cutout ? define("LAB_CUTOUT", "1") : "";
   return code + LabLightingDec + "//VTK::Light::Dec\n";
 }
 
@@ -320,7 +323,10 @@ LabMaps labMapsOf(vtkActor* actor, int textureCoordinateComponents, bool* ignore
   {
     samplers.push_back(texture.first);
   }
-  const LabMaps maps = labMapsOf(samplers);
+  LabMaps maps = labMapsOf(samplers);
+  vtkProperty* property = actor->GetProperty();
+  vtkTexture* diffuse = property->GetTexture("diffuseTexture") ? property->GetTexture("diffuseTexture") : actor->GetTexture();
+  maps.cutout = !maps.alpha.empty() || (!maps.diffuse.empty() && mayCutOut(diffuse));
   const bool dropped = textureCoordinateComponents != 2 && !maps.empty();
   if (ignored)
   {

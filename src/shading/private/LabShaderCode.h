@@ -29,8 +29,15 @@ struct LabMaps
   std::string specular;
   std::string emissive;
   std::string alpha;
+  bool cutout = false; // the alpha map, or the diffuse map's alpha, may fall under 0.5 (LabCutouts.h)
 
   bool empty() const { return diffuse.empty() && specular.empty() && emissive.empty() && alpha.empty(); }
+  bool operator==(const LabMaps& o) const
+  {
+    return diffuse == o.diffuse && specular == o.specular && emissive == o.emissive && alpha == o.alpha &&
+      cutout == o.cutout;
+  }
+  bool operator!=(const LabMaps& o) const { return !(*this == o); }
 };
 
 /// The lab's maps among the sampler names VTK gives an actor's textures: the property's
@@ -158,7 +165,6 @@ void setShadowUniforms(Target* target, const ShadowUniforms& s)
   target->SetUniformMatrix3x3("labEyeToWorld", eyeToWorld.data());
   std::array<float, 2> texel = s.texel;
   target->SetUniform2f("labShadowTexel", texel.data());
-  target->SetUniformi("labShadowRadius", s.radius);
 }
 }
 

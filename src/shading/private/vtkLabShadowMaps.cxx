@@ -287,7 +287,6 @@ lablight::ShadowUniforms vtkLabShadowMaps::UniformsFor(vtkRenderer* renderer)
   this->Atlas->Activate();
   u.atlas = this->Atlas->GetTextureUnit();
   u.texel = { 1.0f / width, 1.0f / height };
-  u.radius = this->Settings.kernel / 2;
   vtkMatrix4x4* view = renderer->GetActiveCamera()->GetModelViewTransformMatrix();
   vtkNew<vtkMatrix4x4> eyeToWorld;
   vtkMatrix4x4::Invert(view, eyeToWorld);
@@ -310,10 +309,7 @@ lablight::ShadowUniforms vtkLabShadowMaps::UniformsFor(vtkRenderer* renderer)
     double e[4];
     view->MultiplyPoint(p, e);
     u.positions.insert(u.positions.end(), { float(e[0]), float(e[1]), float(e[2]) });
-    const float kind = map.type == LightParameters::Type::Point ? 2.0f
-      : map.type == LightParameters::Type::Spot                 ? 1.0f
-                                                                : 0.0f;
-    u.maps.insert(u.maps.end(), { float(tile), float(map.texel), kind, 0.0f });
+    u.maps.insert(u.maps.end(), { float(tile), float(map.texel), 0.0f, 0.0f });
     for (const lablight::ShadowView& v : map.views)
     {
       appendColumnMajor(u.matrices, lablight::multiply(lablight::atlasMatrix(v, this->Layout.atlasSize), toWorld));

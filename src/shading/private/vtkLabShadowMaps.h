@@ -33,11 +33,10 @@ struct ShadowUniforms
   std::vector<float> matrices;                               // eye to atlas, per tile, column-major
   std::vector<float> tiles;                                  // per tile: its rectangle in the atlas, inset
   std::vector<float> axes;                                   // per tile: the way its view looks, eye space
-  std::vector<float> maps;                                   // per map: first tile, texel, kind, 0
+  std::vector<float> maps;                                   // per map: first tile, texel, 0, 0
   std::vector<float> positions;                              // per map: the light's eye-space position
   std::array<float, 9> eyeToWorld{ 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // rotation, column-major
   std::array<float, 2> texel{};                              // an atlas texel, in atlas coordinates
-  int radius = 0;                                            // the filter's half side, in texels
 };
 }
 
