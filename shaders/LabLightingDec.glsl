@@ -8,7 +8,8 @@
 // (which VTK then declares itself); each map's sampler as LAB_DIFFUSE_MAP, LAB_SPECULAR_MAP,
 // LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one, LAB_CUTOUT where they may cut the
 // surface out (only then may the shader discard: LabCutouts.h); LAB_SHADOWS, the shadow maps in use,
-// with each light's map in labDirShadow, labPointShadow and labSpotShadow (-1: none), the
+// with each light's map in labDirShadow, labPointShadow and labSpotShadow (-1: none) and
+// LAB_GRID_SHADOWS, the light grid's point lights with one, the
 // filter's half side less half a texel LAB_SHADOW_RADIUS (0 to 3, a constant: llvmpipe unrolls
 // the taps' loops then, and lab8's shadowed frame costs 1.25 times its plain one, not 1.8),
 // and LAB_SHADOW_MAP while a shadow map is drawn.

@@ -82,7 +82,7 @@
     vec4 colour = texelFetch(labPointLights, ivec2(1, i), 0);
     vec4 k = texelFetch(labPointLights, ivec2(2, i), 0);
     float lit = 1.0;
-#if LAB_SHADOWS > 0
+#if LAB_GRID_SHADOWS > 0 // only then: llvmpipe runs a branch in a loop for each light, taken or not
     if (position.w >= 0.0)
     {
       lit = labShadowLit(int(position.w), 2, labP, labN, toLight / d);

@@ -9,6 +9,7 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <atomic>
 #include <string>
 
@@ -70,6 +71,16 @@ std::vector<int> LightRig::shadowMapsOf() const
     }
   }
   return maps;
+}
+
+int LightRig::gridShadowMaps() const
+{
+  if (this->unrolledPointLights() >= 0)
+  {
+    return 0;
+  }
+  return int(std::count_if(
+    this->point.begin(), this->point.end(), [](const LightParameters& light) { return light.shadowMap >= 0; }));
 }
 
 namespace

@@ -28,6 +28,8 @@ struct LightRig
   bool empty() const { return directional.empty() && point.empty() && spot.empty(); }
   /// The point lights the shader takes as uniforms, or -1 where it reads them from textures.
   int unrolledPointLights() const { return int(point.size()) <= maxUnrolledPointLights ? int(point.size()) : -1; }
+  /// The point lights with a shadow map that the shader reads from the light grid's textures.
+  int gridShadowMaps() const;
   /// What the shader's code depends on: the unrolled point lights, the other lights' slots,
   /// which lights have which shadow map and their filter.
   bool sameShaderAs(const LightRig& other) const

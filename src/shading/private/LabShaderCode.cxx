@@ -112,6 +112,7 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
     define("LAB_DECLARE_UNIFORMS", settings.declareUniforms ? "1" : "0") +
     define("LAB_SHADOWS", std::to_string(rig.shadowMaps)) +
     define("LAB_SHADOW_RADIUS", std::to_string(rig.shadowRadius)) +
+    define("LAB_GRID_SHADOWS", std::to_string(rig.gridShadowMaps())) +
     define("LAB_MAX_SHADOWS", std::to_string(maxShadowedLights)) +
     define("LAB_MAX_SHADOW_TILES", std::to_string(maxShadowTiles));
   // Each light's shadow map, -1 none: constants, so that a light without one costs nothing.
