@@ -185,3 +185,50 @@ float labShadowLit(int s, const int kind, vec3 P, vec3 N, vec3 L)
   return lit / float(taps * taps);
 }
 #endif
+
+// One directional, unrolled point or spot light i; `lit` is VTK's shadow-map pass's share.
+// LabShaderCode.cxx writes a call for each light with i a constant (LAB_DIR_LIGHT_CALLS,
+// LAB_POINT_LIGHT_CALLS, LAB_SPOT_LIGHT_CALLS), so that a light without a shadow map reads
+// none: llvmpipe runs a branch in a loop it does not unroll for every light, taken or not.
+void labDirLight(const int i, float lit, inout LabTerms terms, vec3 P, vec3 N, vec3 V, float shininess)
+{
+  vec3 L = normalize(-labDirDirection[i]);
+#if LAB_SHADOWS > 0
+  if (labDirShadow[i] >= 0)
+  {
+    lit *= labShadowLit(labDirShadow[i], 0, P, N, L);
+  }
+#endif
+  labAddLight(terms, L, labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i], lit, N, V, shininess);
+}
+
+void labPointLight(const int i, inout LabTerms terms, vec3 P, vec3 N, vec3 V, float shininess)
+{
+  vec3 toLight = labPointPosition[i] - P;
+  float d = length(toLight);
+  float lit = 1.0;
+#if LAB_SHADOWS > 0
+  if (labPointShadow[i] >= 0)
+  {
+    lit = labShadowLit(labPointShadow[i], 2, P, N, toLight / d);
+  }
+#endif
+  labAddLight(terms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labDecode(labPointColour[i]),
+    labPointAmbient[i], labPointSpecular[i], lit, N, V, shininess);
+}
+
+void labSpotLight(const int i, float lit, inout LabTerms terms, vec3 P, vec3 N, vec3 V, float shininess)
+{
+  vec3 toLight = labSpotPosition[i] - P;
+  float d = length(toLight);
+  vec3 L = toLight / d;
+  lit *= labSpotCone(L, labSpotDirection[i], labSpotCosInner[i], labSpotCosOuter[i]);
+#if LAB_SHADOWS > 0
+  if (labSpotShadow[i] >= 0)
+  {
+    lit *= labShadowLit(labSpotShadow[i], 1, P, N, L);
+  }
+#endif
+  labAddLight(terms, L, labAttenuation(labSpotAttenuation[i], d) * labDecode(labSpotColour[i]), labSpotAmbient[i],
+    labSpotSpecular[i], lit, N, V, shininess);
+}

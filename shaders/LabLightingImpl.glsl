@@ -36,35 +36,11 @@
   // A parallel camera looks along -z everywhere.
   vec3 labV = cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-labP);
   LabTerms labTerms = LabTerms(vec3(0.0), vec3(0.0), vec3(0.0));
-  for (int i = 0; i < LAB_DIR_LIGHTS; ++i)
-  {
-    vec3 L = normalize(-labDirDirection[i]);
-    float lit = labDirLit[i];
-#if LAB_SHADOWS > 0
-    if (labDirShadow[i] >= 0) // a branch, not a select: a light without a map never reads one
-    {
-      lit *= labShadowLit(labDirShadow[i], 0, labP, labN, L);
-    }
-#endif
-    labAddLight(labTerms, L, labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i], lit, labN, labV, labN_s);
-  }
+  LAB_DIR_LIGHT_CALLS
 #if LAB_UNROLLED_POINT_LIGHTS >= 0
-  // A few point lights: uniforms, the loop unrolled, every light everywhere (llvmpipe draws
+  // A few point lights: uniforms, a call for each, every light everywhere (llvmpipe draws
   // them faster so than from textures).
-  for (int i = 0; i < LAB_UNROLLED_POINT_LIGHTS; ++i)
-  {
-    vec3 toLight = labPointPosition[i] - labP;
-    float d = length(toLight);
-    float lit = 1.0;
-#if LAB_SHADOWS > 0
-    if (labPointShadow[i] >= 0)
-    {
-      lit = labShadowLit(labPointShadow[i], 2, labP, labN, toLight / d);
-    }
-#endif
-    labAddLight(labTerms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labDecode(labPointColour[i]),
-      labPointAmbient[i], labPointSpecular[i], lit, labN, labV, labN_s);
-  }
+  LAB_POINT_LIGHT_CALLS
 #else
   // The point lights of this fragment's cluster: all but the faintest there, which add up to
   // under the bound (README, "Many lights").
@@ -92,21 +68,7 @@
       labV, labN_s);
   }
 #endif
-  for (int i = 0; i < LAB_SPOT_LIGHTS; ++i)
-  {
-    vec3 toLight = labSpotPosition[i] - labP;
-    float d = length(toLight);
-    vec3 L = toLight / d;
-    float lit = labSpotLit[i] * labSpotCone(L, labSpotDirection[i], labSpotCosInner[i], labSpotCosOuter[i]);
-#if LAB_SHADOWS > 0
-    if (labSpotShadow[i] >= 0)
-    {
-      lit *= labShadowLit(labSpotShadow[i], 1, labP, labN, L);
-    }
-#endif
-    labAddLight(labTerms, L, labAttenuation(labSpotAttenuation[i], d) * labDecode(labSpotColour[i]), labSpotAmbient[i],
-      labSpotSpecular[i], lit, labN, labV, labN_s);
-  }
+  LAB_SPOT_LIGHT_CALLS
   vec3 labColour = (labTerms.ambient + labTerms.diffuse) * labBase + labTerms.specular * labSpec + labGlow;
 #ifdef LAB_EDGE_COLOUR
   labColour = mix(labColour, edgeColor, LAB_EDGE_MIX); // VTK's edge code: its edge colour, unlit

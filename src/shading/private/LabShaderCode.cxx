@@ -129,6 +129,21 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
     shadowMaps("labPointShadow", "LAB_MAX_UNROLLED_POINT_LIGHTS",
       rig.unrolledPointLights() < 0 ? std::vector<LightParameters>{} : rig.point, maxUnrolledPointLights) +
     shadowMaps("labSpotShadow", "LAB_MAX_SPOT_LIGHTS", rig.spot, maxSpotLights);
+  // A call for each light, its index a constant (LabLightingDec.glsl's labDirLight).
+  const auto calls = [](const char* name, const char* function, const char* lit, int count)
+  {
+    std::string list;
+    for (int i = 0; i < count; ++i)
+    {
+      const std::string index = std::to_string(i);
+      list += std::string(" ") + function + "(" + index + (*lit ? std::string(", ") + lit + "[" + index + "]" : "") +
+        ", labTerms, labP, labN, labV, labN_s);";
+    }
+    return std::string("#define ") + name + list + "\n";
+  };
+  code += calls("LAB_DIR_LIGHT_CALLS", "labDirLight", "labDirLit", int(rig.directional.size())) +
+    calls("LAB_POINT_LIGHT_CALLS", "labPointLight", "", std::max(rig.unrolledPointLights(), 0)) +
+    calls("LAB_SPOT_LIGHT_CALLS", "labSpotLight", "labSpotLit", int(rig.spot.size()));
   const LabMaps& maps = settings.maps;
   for (const auto& [name, sampler] :
     { std::pair{ "LAB_DIFFUSE_MAP", &maps.diffuse }, std::pair{ "LAB_SPECULAR_MAP", &maps.specular },
