@@ -6,9 +6,13 @@
 // LAB_INDEX_ROW, LAB_PHONG and
 // LAB_SRGB and LAB_LINEAR_FACTORS (0 or 1), and LAB_DECLARE_UNIFORMS when the uniforms are not VTK custom uniforms
 // (which VTK then declares itself); each map's sampler as LAB_DIFFUSE_MAP, LAB_SPECULAR_MAP,
-// LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one; LAB_SHADOWS, the shadow maps in use,
-// with each light's map in labDirShadow, labPointShadow and labSpotShadow (-1: none), and
-// LAB_SHADOW_MAP while a shadow map is drawn.
+// LAB_EMISSIVE_MAP and LAB_ALPHA_MAP where there is one, LAB_CUTOUT where they may cut the
+// surface out (only then may the shader discard: LabCutouts.h); LAB_SHADOWS, the shadow maps in use,
+// with each light's map in labDirShadow, labPointShadow and labSpotShadow (-1: none) and
+// LAB_GRID_SHADOWS, the light grid's point lights with one, the
+// filter's half side less half a texel LAB_SHADOW_RADIUS (0 to 3, a constant: llvmpipe unrolls
+// the taps' loops then, and lab8's shadowed frame costs 1.25 times its plain one, not 1.8),
+// and LAB_SHADOW_MAP while a shadow map is drawn.
 // Everything here compiles on its own: VTK's shaders that the lab does not light keep it unused.
 
 #if LAB_DECLARE_UNIFORMS
@@ -50,11 +54,10 @@ uniform sampler2DShadow labShadowAtlas;
 uniform mat4 labShadowMatrix[LAB_MAX_SHADOW_TILES]; // eye space to the atlas and the depth it holds
 uniform vec4 labShadowTile[LAB_MAX_SHADOW_TILES];   // each tile's texels in the atlas: min, max
 uniform vec3 labShadowAxis[LAB_MAX_SHADOW_TILES];   // the way each tile's view looks, eye space
-uniform vec4 labShadowMap[LAB_MAX_SHADOWS];         // first tile, texel width, kind (0 parallel, 1 spot, 2 cube)
+uniform vec4 labShadowMap[LAB_MAX_SHADOWS];         // first tile, texel width, 0, 0
 uniform vec3 labShadowPosition[LAB_MAX_SHADOWS];    // the light, eye space
 uniform mat3 labEyeToWorld;                         // a point light's faces are the world's axes
 uniform vec2 labShadowTexel;                        // one atlas texel
-uniform int labShadowRadius;                        // the filter's half side less half a texel: 0, 1, 2 or 3
 #endif
 #endif
 
@@ -144,17 +147,18 @@ vec2 labMapCoordinate(mat4 transform, vec2 tcoord)
 // comparisons, which together weigh the texels as a tent. Before the lookup P moves off its surface, along N as far as the
 // filter reaches sideways times the sine of the surface's tilt from the map's view (so that
 // the taps beside P, which see the surface nearer or farther, do not shadow it), and half a
-// texel towards the light, both in texels of the map where P falls.
-float labShadowLit(int s, vec3 P, vec3 N, vec3 L)
+// texel towards the light, both in texels of the map where P falls. The map's kind is a constant
+// of the caller (0 parallel, 1 spot, 2 a point light's cube), so each light reads only its own.
+float labShadowLit(int s, const int kind, vec3 P, vec3 N, vec3 L)
 {
   vec4 map = labShadowMap[s];
   int tile = int(map.x);
   float texel = map.y;
-  if (map.z > 0.5)
+  if (kind > 0)
   {
     vec3 fromLight = P - labShadowPosition[s];
     texel *= length(fromLight);
-    if (map.z > 1.5)
+    if (kind > 1)
     {
       vec3 d = labEyeToWorld * fromLight;
       vec3 a = abs(d);
@@ -163,11 +167,11 @@ float labShadowLit(int s, vec3 P, vec3 N, vec3 L)
   }
   float cosine = abs(dot(N, labShadowAxis[tile]));
   float sine = sqrt(max(1.0 - cosine * cosine, 0.0));
-  vec3 biased = P + texel * (N * ((float(labShadowRadius) + 1.0) * sine) + L * 0.5);
+  vec3 biased = P + texel * (N * ((float(LAB_SHADOW_RADIUS) + 1.0) * sine) + L * 0.5);
   vec4 c = labShadowMatrix[tile] * vec4(biased, 1.0);
   vec3 at = c.xyz / c.w;
   vec4 rect = labShadowTile[tile];
-  int taps = max(2 * labShadowRadius, 1);
+  const int taps = max(2 * LAB_SHADOW_RADIUS, 1);
   vec2 first = (0.5 - 0.5 * float(taps)) * labShadowTexel;
   float lit = 0.0;
   for (int y = 0; y < taps; ++y)
@@ -181,3 +185,50 @@ float labShadowLit(int s, vec3 P, vec3 N, vec3 L)
   return lit / float(taps * taps);
 }
 #endif
+
+// One directional, unrolled point or spot light i; `lit` is VTK's shadow-map pass's share.
+// LabShaderCode.cxx writes a call for each light with i a constant (LAB_DIR_LIGHT_CALLS,
+// LAB_POINT_LIGHT_CALLS, LAB_SPOT_LIGHT_CALLS), so that a light without a shadow map reads
+// none: llvmpipe runs a branch in a loop it does not unroll for every light, taken or not.
+void labDirLight(const int i, float lit, inout LabTerms terms, vec3 P, vec3 N, vec3 V, float shininess)
+{
+  vec3 L = normalize(-labDirDirection[i]);
+#if LAB_SHADOWS > 0
+  if (labDirShadow[i] >= 0)
+  {
+    lit *= labShadowLit(labDirShadow[i], 0, P, N, L);
+  }
+#endif
+  labAddLight(terms, L, labDecode(labDirColour[i]), labDirAmbient[i], labDirSpecular[i], lit, N, V, shininess);
+}
+
+void labPointLight(const int i, inout LabTerms terms, vec3 P, vec3 N, vec3 V, float shininess)
+{
+  vec3 toLight = labPointPosition[i] - P;
+  float d = length(toLight);
+  float lit = 1.0;
+#if LAB_SHADOWS > 0
+  if (labPointShadow[i] >= 0)
+  {
+    lit = labShadowLit(labPointShadow[i], 2, P, N, toLight / d);
+  }
+#endif
+  labAddLight(terms, toLight / d, labAttenuation(labPointAttenuation[i], d) * labDecode(labPointColour[i]),
+    labPointAmbient[i], labPointSpecular[i], lit, N, V, shininess);
+}
+
+void labSpotLight(const int i, float lit, inout LabTerms terms, vec3 P, vec3 N, vec3 V, float shininess)
+{
+  vec3 toLight = labSpotPosition[i] - P;
+  float d = length(toLight);
+  vec3 L = toLight / d;
+  lit *= labSpotCone(L, labSpotDirection[i], labSpotCosInner[i], labSpotCosOuter[i]);
+#if LAB_SHADOWS > 0
+  if (labSpotShadow[i] >= 0)
+  {
+    lit *= labShadowLit(labSpotShadow[i], 1, P, N, L);
+  }
+#endif
+  labAddLight(terms, L, labAttenuation(labSpotAttenuation[i], d) * labDecode(labSpotColour[i]), labSpotAmbient[i],
+    labSpotSpecular[i], lit, N, V, shininess);
+}

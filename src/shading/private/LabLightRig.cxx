@@ -1,6 +1,7 @@
 #include "LabLightRig.h"
 
 #include "LabLights.h"
+#include "vtkLabShadowMaps.h"
 
 #include <vtkCamera.h>
 #include <vtkLightCollection.h>
@@ -8,6 +9,7 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <atomic>
 #include <string>
 
@@ -69,6 +71,16 @@ std::vector<int> LightRig::shadowMapsOf() const
     }
   }
   return maps;
+}
+
+int LightRig::gridShadowMaps() const
+{
+  if (this->unrolledPointLights() >= 0)
+  {
+    return 0;
+  }
+  return int(std::count_if(
+    this->point.begin(), this->point.end(), [](const LightParameters& light) { return light.shadowMap >= 0; }));
 }
 
 namespace
@@ -157,6 +169,7 @@ LightRig lightsThrough(vtkRenderer* renderer, vtkMatrix4x4* view)
       lights.push_back(eye);
     }
   }
+  rig.shadowRadius = rig.shadowMaps > 0 ? vtkLabShadowMaps::Of(renderer)->GetSettings().kernel / 2 : 0;
   return rig;
 }
 }

@@ -1,4 +1,5 @@
 #include "LabShaderCode.h"
+#include "LabCutouts.h"
 
 #include "LabLightingDec.h"
 #include "LabLightingImpl.h"
@@ -110,6 +111,8 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
     define("LAB_LINEAR_FACTORS", settings.linearFactors ? "1" : "0") +
     define("LAB_DECLARE_UNIFORMS", settings.declareUniforms ? "1" : "0") +
     define("LAB_SHADOWS", std::to_string(rig.shadowMaps)) +
+    define("LAB_SHADOW_RADIUS", std::to_string(rig.shadowRadius)) +
+    define("LAB_GRID_SHADOWS", std::to_string(rig.gridShadowMaps())) +
     define("LAB_MAX_SHADOWS", std::to_string(maxShadowedLights)) +
     define("LAB_MAX_SHADOW_TILES", std::to_string(maxShadowTiles));
   // Each light's shadow map, -1 none: constants, so that a light without one costs nothing.
@@ -126,6 +129,21 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
     shadowMaps("labPointShadow", "LAB_MAX_UNROLLED_POINT_LIGHTS",
       rig.unrolledPointLights() < 0 ? std::vector<LightParameters>{} : rig.point, maxUnrolledPointLights) +
     shadowMaps("labSpotShadow", "LAB_MAX_SPOT_LIGHTS", rig.spot, maxSpotLights);
+  // A call for each light, its index a constant (LabLightingDec.glsl's labDirLight).
+  const auto calls = [](const char* name, const char* function, const char* lit, int count)
+  {
+    std::string list;
+    for (int i = 0; i < count; ++i)
+    {
+      const std::string index = std::to_string(i);
+      list += std::string(" ") + function + "(" + index + (*lit ? std::string(", ") + lit + "[" + index + "]" : "") +
+        ", labTerms, labP, labN, labV, labN_s);";
+    }
+    return std::string("#define ") + name + list + "\n";
+  };
+  code += calls("LAB_DIR_LIGHT_CALLS", "labDirLight", "labDirLit", int(rig.directional.size())) +
+    calls("LAB_POINT_LIGHT_CALLS", "labPointLight", "", std::max(rig.unrolledPointLights(), 0)) +
+    calls("LAB_SPOT_LIGHT_CALLS", "labSpotLight", "labSpotLit", int(rig.spot.size()));
   const LabMaps& maps = settings.maps;
   for (const auto& [name, sampler] :
     { std::pair{ "LAB_DIFFUSE_MAP", &maps.diffuse }, std::pair{ "LAB_SPECULAR_MAP", &maps.specular },
@@ -133,6 +151,7 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
   {
     code += sampler->empty() ? "" : define(name, *sampler);
   }
+  code += maps.cutout ? define("LAB_CUTOUT", "1") : "";
   return code + LabLightingDec + "//VTK::Light::Dec\n";
 }
 
@@ -320,7 +339,10 @@ LabMaps labMapsOf(vtkActor* actor, int textureCoordinateComponents, bool* ignore
   {
     samplers.push_back(texture.first);
   }
-  const LabMaps maps = labMapsOf(samplers);
+  LabMaps maps = labMapsOf(samplers);
+  vtkProperty* property = actor->GetProperty();
+  vtkTexture* diffuse = property->GetTexture("diffuseTexture") ? property->GetTexture("diffuseTexture") : actor->GetTexture();
+  maps.cutout = !maps.alpha.empty() || (!maps.diffuse.empty() && mayCutOut(diffuse));
   const bool dropped = textureCoordinateComponents != 2 && !maps.empty();
   if (ignored)
   {
