@@ -137,6 +137,14 @@ vec2 labMapCoordinate(mat4 transform, vec2 tcoord)
   return t.xy / t.w;
 }
 
+// A normal map's B, the direction of increasing v: VTK takes cross(N, T), which is -B where
+// the texture coordinates are mirrored; `sign` is the point's (glTF's tangent w, or the
+// winding of u and v where the lab made the tangents), 0 for a mesh without signs: +1.
+vec3 labBitangent(vec3 N, vec3 T, float sign)
+{
+  return sign < 0.0 ? -cross(N, T) : cross(N, T);
+}
+
 #if LAB_SHADOWS > 0
 // The share of a light that reaches P past the casters in its shadow map s: 1 lit, 0 hidden,
 // between at a soft edge: percentage-closer filtering over (2r+1)^2 texels, read by (2r)^2

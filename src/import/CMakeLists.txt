@@ -6,6 +6,7 @@ vtk_module_add_module(LabLight::Import
     vtkLabOBJImporter.cxx
     vtkLabSceneImporter.cxx
     private/LabActorMaker.cxx
+    private/LabGltfTangentSigns.cxx
     private/LabHeightMap.cxx
     private/LabTangents.cxx
     private/LabMapCache.cxx

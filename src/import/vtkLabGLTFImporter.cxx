@@ -1,5 +1,6 @@
 #include "vtkLabGLTFImporter.h"
 
+#include "LabGltfTangentSigns.h"
 #include "LabPbrMaterial.h"
 #include "LabTangents.h"
 
@@ -89,10 +90,21 @@ void vtkLabGLTFImporter::ImportActors(vtkRenderer* renderer)
     for (Loader::Primitive& primitive : mesh.Primitives)
     {
       vtkPointData* points = primitive.Geometry ? primitive.Geometry->GetPointData() : nullptr;
-      if (points && !points->GetTangents() && points->GetNormals() && points->GetTCoords() &&
-        hasNormalMap(*model, primitive))
+      if (!points || !hasNormalMap(*model, primitive))
       {
-        points->SetTangents(lablight::obj::pointTangents(primitive.Geometry));
+        continue;
+      }
+      if (points->GetTangents())
+      {
+        vtkSmartPointer<vtkFloatArray> signs = lablight::gltfBitangentSigns(*model, primitive);
+        if (signs && signs->GetNumberOfTuples() == primitive.Geometry->GetNumberOfPoints())
+        {
+          points->AddArray(signs);
+        }
+      }
+      else if (points->GetNormals() && points->GetTCoords())
+      {
+        lablight::obj::addPointTangents(primitive.Geometry, true);
       }
     }
   }

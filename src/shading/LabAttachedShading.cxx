@@ -19,6 +19,7 @@
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
+#include <vtkDataObject.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkInformation.h>
 #include <vtkInformationObjectBaseKey.h>
@@ -161,6 +162,10 @@ public:
     vtkShader* geometry = program->GetGeometryShader();
     lablight::checkReplacements(program->GetFragmentShader()->GetSource(),
       lablight::asCompiled(all, geometry && !geometry->GetSource().empty()));
+    if (vtkShader* vertex = program->GetVertexShader())
+    {
+      lablight::checkReplacements(vertex->GetSource(), lablight::bitangentSignReplacements());
+    }
   }
 
 private:
@@ -202,6 +207,18 @@ bool attachLabShading(vtkActor* actor, vtkRenderer* renderer, ShadingModel model
       attached->Look.model = model;
       return true;
     }
+  }
+  // Each point's bitangent sign, where the mapper draws polydata itself (composite data's
+  // helpers are given none: VTK's frame).
+  if (auto* polydata = vtkOpenGLPolyDataMapper::SafeDownCast(actor->GetMapper()))
+  {
+    polydata->MapDataArrayToVertexAttribute(
+      bitangentSignAttribute, bitangentSignArray, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  }
+  auto* shaders = vtkOpenGLShaderProperty::SafeDownCast(actor->GetShaderProperty());
+  for (const Replacement& r : bitangentSignReplacements())
+  {
+    shaders->AddVertexShaderReplacement(r.vtkText, false, r.code, false);
   }
   vtkNew<AttachedShading> shading;
   shading->Actor = actor;

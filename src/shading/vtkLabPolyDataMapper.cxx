@@ -8,6 +8,7 @@
 #include "vtkLabShadowMaps.h"
 
 #include <vtkActor.h>
+#include <vtkDataObject.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLVertexBufferObjectGroup.h>
 #include <vtkProperty.h>
@@ -37,6 +38,8 @@ public:
 vtkLabPolyDataMapper::vtkLabPolyDataMapper()
   : Internals(new vtkInternals)
 {
+  this->MapDataArrayToVertexAttribute(lablight::bitangentSignAttribute, lablight::bitangentSignArray,
+    vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
 }
 
 vtkLabPolyDataMapper::~vtkLabPolyDataMapper() = default;
@@ -136,6 +139,12 @@ void vtkLabPolyDataMapper::ReplaceShaderValues(
   shaders[vtkShader::Fragment]->SetSource(fs);
 
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
+
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  const std::vector<lablight::Replacement> vertexReplacements = lablight::bitangentSignReplacements();
+  lablight::replaceInShader(vs, vertexReplacements);
+  lablight::checkReplacements(vs, vertexReplacements);
+  shaders[vtkShader::Vertex]->SetSource(vs);
 
   fs = shaders[vtkShader::Fragment]->GetSource();
   std::vector<lablight::Replacement> replacements = lablight::labReplacements(rig);

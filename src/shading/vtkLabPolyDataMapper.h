@@ -8,6 +8,8 @@
 //   Kd = Diffuse x DiffuseColor (or the scalars' colours), Ks = Specular x SpecularColor,
 //   Ns = vtkLabShading::GetShininess (SpecularPower, or above 128 what SetShininess gave),
 //   d = Opacity; Ambient and AmbientColor are unused.
+// A normal map ("normalTex", with the mesh's tangents) is VTK's, its bitangent turned by the
+// point array "BitangentSign" where the mesh has one (-1: mirrored texture coordinates).
 // Lights are the renderer's (vtkLabLight.h says how their fields are read), sent every frame.
 // What VTK draws unlit (lighting off, lines and points without normals) stays VTK's, and so
 // do its selections and vertices; edges keep their colour; the lab's shadows

@@ -80,14 +80,16 @@ void writeChecker(const labtest::Checker& checker, const std::string& name)
   writer->Write();
 }
 
-// The quad -1..1 at z = 0 facing +z (glTF's texture coordinates: v down the image), its
-// tangents when given, and the material; its maps (PNGs in the folder) filtered nearest.
+// The quad -1..1 at z = 0 facing +z (glTF's texture coordinates: v down the image; mirrored,
+// u runs along -x), its tangents when given, and the material; its maps (PNGs in the
+// folder) filtered nearest.
 std::string gltfQuad(const std::string& material, const std::vector<std::string>& images,
-  const std::optional<glm::dvec4>& tangent = std::nullopt)
+  const std::optional<glm::dvec4>& tangent = std::nullopt, bool mirrored = false)
 {
   const float positions[] = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0 };
   const float normals[] = { 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1 };
-  const float uvs[] = { 0, 1, 1, 1, 1, 0, 0, 0 };
+  const float u0 = mirrored ? 1 : 0, u1 = 1 - u0;
+  const float uvs[] = { u0, 1, u1, 1, u1, 0, u0, 0 };
   const std::uint16_t indices[] = { 0, 1, 2, 0, 2, 3 };
   std::string bytes;
   const auto add = [&bytes](const void* data, size_t size)
@@ -104,7 +106,7 @@ std::string gltfQuad(const std::string& material, const std::vector<std::string>
       add(t, sizeof t);
     }
   }
-  const std::string bin = "quad-" + std::to_string(std::hash<std::string>()(material)) + ".bin";
+  const std::string bin = "quad-" + std::to_string(std::hash<std::string>()(material + bytes)) + ".bin";
   std::ofstream(folder() / bin, std::ios::binary) << bytes;
   std::string imageList, textureList;
   for (size_t i = 0; i < images.size(); ++i)
@@ -158,30 +160,16 @@ Image render(const std::string& name, const std::string& gltf, lablight::ColorSp
   return image;
 }
 
-// The share of the quad's pixels (their centres at least a pixel inside it) within the
-// tolerance of `expected` (the linear colour at a world point of the quad, before encoding).
+// The share of the quad's pixels within the tolerance of `expected` (the linear colour at a
+// world point of the quad, before encoding).
 double shareWithin(const Image& image, lablight::ColorSpace space, const std::function<glm::dvec3(glm::dvec3)>& expected)
 {
-  int inside = 0, close = 0;
-  for (int y = 0; y < image.height; ++y)
-  {
-    for (int x = 0; x < image.width; ++x)
+  return labtest::shareOfQuadWithin(image, tolerance,
+    [&](glm::dvec3 p)
     {
-      const glm::dvec3 p = labtest::eyePoint(x, y);
-      if (std::abs(p.x) > 0.97 || std::abs(p.y) > 0.97)
-      {
-        continue;
-      }
       glm::dvec3 c = glm::min(expected(p), glm::dvec3(1.0));
-      if (space == lablight::ColorSpace::SRGB)
-      {
-        c = { encode(c.x), encode(c.y), encode(c.z) };
-      }
-      ++inside;
-      close += labtest::offBy(image, x, y, c) <= tolerance;
-    }
-  }
-  return inside ? double(close) / inside : 0.0;
+      return space == lablight::ColorSpace::SRGB ? glm::dvec3(encode(c.x), encode(c.y), encode(c.z)) : c;
+    });
 }
 
 labref::Lights eyeLights(lablight::ColorSpace space)
@@ -303,6 +291,44 @@ TEST(GltfMaterials, TheNormalTextureTiltsTheNormal)
         share)
         << c.name << ", " << lablight::colorSpaceName(space);
     }
+  }
+}
+
+// Mirrored texture coordinates (u along -x): the file's tangent is -x and its w -1, so that
+// B = cross(N, T) w is +y, the way v runs. VTK drops w; with B = cross(N, T) the map's tilt
+// along v would go the other way (a tilt along v only here, so that nothing else hides it).
+// Without TANGENT the lab's own tangents find the same frame from the texture coordinates.
+TEST(GltfMaterials, TangentsWithNegativeWMirrorTheBitangent)
+{
+  labtest::Checker map;
+  map.cells = 2;
+  map.even = map.odd = { 128, 210, 200 }; // a tilt towards +v
+  writeChecker(map, "tilt-v.png");
+  const glm::dvec3 n = glm::normalize(glm::dvec3(map.even) / 255.0 * 2.0 - 1.0);
+  const std::string material = R"({"pbrMetallicRoughness": {"baseColorFactor": [0.7, 0.6, 0.5, 1],
+    "metallicFactor": 0, "roughnessFactor": 1}, "normalTexture": {"index": 0}})";
+  const glm::dvec3 t(-1, 0, 0), b(0, 1, 0);
+  const glm::dvec3 normal = glm::normalize(t * n.x + b * n.y + glm::dvec3(0, 0, 1) * n.z);
+  const glm::dvec3 signIgnored = glm::normalize(t * n.x - b * n.y + glm::dvec3(0, 0, 1) * n.z);
+  const glm::dvec3 base(0.7, 0.6, 0.5);
+  for (const auto& [name, tangent] : { std::pair<const char*, std::optional<glm::dvec4>>{ "file tangents, w -1",
+                                         glm::dvec4(-1, 0, 0, -1) },
+         std::pair<const char*, std::optional<glm::dvec4>>{ "computed tangents", std::nullopt } })
+  {
+    const lablight::ColorSpace space = lablight::ColorSpace::Linear;
+    const Image image = render("mirrored.gltf", gltfQuad(material, { "tilt-v.png" }, tangent, true), space);
+    ASSERT_GT(image.width, 0);
+    const labref::Lights lights = eyeLights(space);
+    const glm::dvec3 middle = labtest::eyePoint(80, 60);
+    ASSERT_GT(glm::length(labref::shade(middle, normal, dull(base), lights, labref::Model::BlinnPhong) -
+                labref::shade(middle, signIgnored, dull(base), lights, labref::Model::BlinnPhong)) *
+        255,
+      20.0)
+      << "the sign shows";
+    EXPECT_GE(shareWithin(image, space,
+                [&](glm::dvec3 p) { return labref::shade(p, normal, dull(base), lights, labref::Model::BlinnPhong); }),
+      share)
+      << name;
   }
 }
 

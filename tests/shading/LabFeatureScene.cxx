@@ -117,4 +117,23 @@ double offBy(const Image& image, int x, int y, const glm::dvec3& reference)
   const glm::dvec3 d = glm::abs(pixel(image, x, y) - reference * 255.0);
   return std::max({ d.x, d.y, d.z });
 }
+
+double shareOfQuadWithin(const Image& image, double tolerance, const std::function<glm::dvec3(glm::dvec3)>& expected)
+{
+  int inside = 0, close = 0;
+  for (int y = 0; y < image.height; ++y)
+  {
+    for (int x = 0; x < image.width; ++x)
+    {
+      const glm::dvec3 p = eyePoint(x, y);
+      if (std::abs(p.x) > 0.97 || std::abs(p.y) > 0.97)
+      {
+        continue;
+      }
+      ++inside;
+      close += offBy(image, x, y, expected(p)) <= tolerance;
+    }
+  }
+  return inside ? double(close) / inside : 0.0;
+}
 }

@@ -56,6 +56,9 @@ glm::dvec3 eyePoint(int x, int y, double parallelScale = 0);
 glm::dvec3 pixel(const Image& image, int x, int y);
 /// The largest channel difference between a pixel and a reference colour in 0..1, in 1/255.
 double offBy(const Image& image, int x, int y, const glm::dvec3& reference);
+/// The share of the quad's pixels (their centres at least a pixel inside it) within
+/// `tolerance` (in 1/255) of `expected`, the colour in 0..1 at a point of the quad.
+double shareOfQuadWithin(const Image& image, double tolerance, const std::function<glm::dvec3(glm::dvec3)>& expected);
 }
 
 #endif

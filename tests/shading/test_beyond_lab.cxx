@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include <unistd.h>
 
@@ -51,6 +52,70 @@ int columnAt(double worldX)
   const double halfWidth =
     5 * std::tan(glm::radians(labtest::featureViewAngle / 2)) * labtest::featureWidth / labtest::featureHeight;
   return int(std::lround((worldX / halfWidth + 1) / 2 * labtest::featureWidth - 0.5));
+}
+
+// An OBJ quad -1..1 at z = 0 facing +z in a new folder, Kd 0.7 0.6 0.5, Ks 1, Ns 32, with the
+// texture coordinates of its corners `vts` (four "vt" lines), and its map: the MTL line
+// `mapLine`, which names `image`, written beside it as `imageName`. Returns its one actor.
+vtkSmartPointer<vtkActor> objQuad(const std::filesystem::path& folder, vtkImageData* image, const std::string& imageName,
+  const std::string& mapLine, const std::string& vts)
+{
+  std::filesystem::create_directories(folder);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName((folder / imageName).string().c_str());
+  writer->Write();
+  std::ofstream(folder / "quad.mtl") << "newmtl m\nKd 0.7 0.6 0.5\nKs 1 1 1\nNs 32\n" << mapLine << "\n";
+  std::ofstream(folder / "quad.obj") << "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n" << vts
+                                     << "vn 0 0 1\nusemtl m\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+  vtkNew<vtkLabOBJImporter> importer;
+  importer->SetFileName((folder / "quad.obj").string().c_str());
+  importer->Update();
+  EXPECT_EQ(importer->GetImportedActors().size(), 1u) << importer->GetErrorMessage();
+  EXPECT_TRUE(importer->GetWarnings().empty());
+  return importer->GetImportedActors().empty() ? nullptr : importer->GetImportedActors()[0];
+}
+
+// The feature quad with tangents along x (the way u runs), a uniform normal map and, unless
+// `sign` is 0, every point's bitangent sign, drawn under one light; empty without a window.
+Image normalMappedQuad(
+  Shading shading, const labtest::Checker& map, const lablight::LightParameters& light, const glm::dvec3& kd, float sign = 0)
+{
+  labtest::FeatureScene scene = labtest::featureScene(shading,
+    [&](vtkRenderer* r)
+    {
+      r->AddLight(lablight::makeLight(light));
+      auto quad = labtest::featureQuad();
+      vtkNew<vtkFloatArray> tangents, signs;
+      tangents->SetNumberOfComponents(3);
+      signs->SetName("BitangentSign");
+      for (vtkIdType i = 0; i < quad->GetNumberOfPoints(); ++i)
+      {
+        tangents->InsertNextTuple3(1, 0, 0);
+        signs->InsertNextValue(sign);
+      }
+      quad->GetPointData()->SetTangents(tangents);
+      if (sign != 0)
+      {
+        quad->GetPointData()->AddArray(signs);
+      }
+      auto actor = labtest::featureActor(quad, kd);
+      actor->GetProperty()->SetTexture("normalTex", labtest::makeCheckerTexture(map));
+      r->AddActor(actor);
+    });
+  return scene.window ? labtest::grab(scene.window) : Image{};
+}
+
+// The actor drawn with the lab's mapper under one light; empty where there is no window.
+Image litByOne(vtkActor* actor, const lablight::LightParameters& light)
+{
+  labtest::FeatureScene scene = labtest::featureScene(Shading::Lab,
+    [&](vtkRenderer* r)
+    {
+      r->AddLight(lablight::makeLight(light));
+      r->AddActor(actor);
+    });
+  return scene.window ? labtest::grab(scene.window) : Image{};
 }
 }
 
@@ -237,24 +302,8 @@ TEST(BeyondTheLab, NormalMapTiltsTheNormal)
   material.base = { 0.7, 0.6, 0.5 };
   for (Shading shading : { Shading::Lab, Shading::Attached })
   {
-    labtest::FeatureScene scene = labtest::featureScene(shading,
-      [&](vtkRenderer* r)
-      {
-        r->AddLight(lablight::makeLight(light));
-        auto quad = labtest::featureQuad();
-        vtkNew<vtkFloatArray> tangents; // u increases along x on the feature quad
-        tangents->SetNumberOfComponents(3);
-        for (vtkIdType i = 0; i < quad->GetNumberOfPoints(); ++i)
-        {
-          tangents->InsertNextTuple3(1, 0, 0);
-        }
-        quad->GetPointData()->SetTangents(tangents);
-        auto actor = labtest::featureActor(quad, material.base);
-        actor->GetProperty()->SetTexture("normalTex", labtest::makeCheckerTexture(map));
-        r->AddActor(actor);
-      });
-    ASSERT_TRUE(scene.window);
-    const Image image = labtest::grab(scene.window);
+    const Image image = normalMappedQuad(shading, map, light, material.base);
+    ASSERT_GT(image.width, 0);
     const int x = 70, y = 55;
     const glm::dvec3 p = labtest::eyePoint(x, y);
     const glm::dvec3 tilted = labref::shade(p, n, material, oneLightOf(light), labref::Model::BlinnPhong);
@@ -264,13 +313,69 @@ TEST(BeyondTheLab, NormalMapTiltsTheNormal)
   }
 }
 
+// A normal map on mirrored texture coordinates: the point array BitangentSign -1 turns B
+// from VTK's cross(N, T) to the way v runs, here -y, so a tilt along v goes that way; with
+// the sign ignored it would go the other way.
+TEST(BeyondTheLab, BitangentSignsTurnTheNormalMapsV)
+{
+  labtest::Checker map;
+  map.even = map.odd = { 128, 210, 200 }; // a tilt towards +v
+  const glm::dvec3 n = glm::normalize(glm::dvec3(map.even) / 255.0 * 2.0 - 1.0);
+  const lablight::LightParameters light = lablight::directionalLight({ -0.6, -0.2, -1 }, { 0.8, 0.8, 0.8 });
+  labref::Material material;
+  material.base = { 0.7, 0.6, 0.5 };
+  const glm::dvec3 turned = glm::normalize(glm::dvec3(n.x, -n.y, n.z)); // T +x, B -y
+  for (Shading shading : { Shading::Lab, Shading::Attached })
+  {
+    const Image image = normalMappedQuad(shading, map, light, material.base, -1);
+    ASSERT_GT(image.width, 0);
+    const int x = 70, y = 55;
+    const glm::dvec3 p = labtest::eyePoint(x, y);
+    const glm::dvec3 expected = labref::shade(p, turned, material, oneLightOf(light), labref::Model::BlinnPhong);
+    const glm::dvec3 ignored = labref::shade(p, n, material, oneLightOf(light), labref::Model::BlinnPhong);
+    ASSERT_GT(glm::length(expected - ignored) * 255, 20.0) << "the sign shows";
+    EXPECT_LE(labtest::offBy(image, x, y, expected), tolerance) << labtest::shadingName(shading);
+  }
+}
+
+// An OBJ quad whose texture coordinates are mirrored (u runs along -x) with a norm map: the
+// importer's tangents run along -x and its bitangent signs make B +y, the way v runs, on
+// every pixel of the quad.
+TEST(BeyondTheLab, MirroredObjTextureCoordinatesKeepTheNormalMapsTilt)
+{
+  const std::filesystem::path folder =
+    std::filesystem::temp_directory_path() / ("lablight-mirrored-" + std::to_string(::getpid()));
+  labtest::Checker map;
+  map.even = map.odd = { 128, 210, 200 }; // a tilt towards +v
+  const vtkSmartPointer<vtkActor> quad = objQuad(folder, vtkImageData::SafeDownCast(labtest::makeCheckerTexture(map)->GetInput()),
+    "tilt.png", "norm tilt.png", "vt 1 0\nvt 0 0\nvt 0 1\nvt 1 1\n");
+  ASSERT_TRUE(quad);
+  const glm::dvec3 n = glm::normalize(glm::dvec3(map.even) / 255.0 * 2.0 - 1.0);
+  const glm::dvec3 tilted = glm::normalize(glm::dvec3(-n.x, n.y, n.z)); // T -x, B +y
+  const glm::dvec3 ignored = glm::normalize(glm::dvec3(-n.x, -n.y, n.z));
+  const lablight::LightParameters light = lablight::directionalLight({ -0.6, -0.2, -1 }, { 0.8, 0.8, 0.8 });
+  labref::Material material;
+  material.base = { 0.7, 0.6, 0.5 };
+  const Image image = litByOne(quad, light);
+  ASSERT_GT(image.width, 0);
+  const glm::dvec3 p = labtest::eyePoint(70, 55);
+  ASSERT_GT(glm::length(labref::shade(p, tilted, material, oneLightOf(light), labref::Model::BlinnPhong) -
+              labref::shade(p, ignored, material, oneLightOf(light), labref::Model::BlinnPhong)) *
+      255,
+    20.0)
+    << "the sign shows";
+  EXPECT_GE(labtest::shareOfQuadWithin(image, tolerance,
+              [&](glm::dvec3 q) { return labref::shade(q, tilted, material, oneLightOf(light), labref::Model::BlinnPhong); }),
+    0.99);
+  std::filesystem::remove_all(folder);
+}
+
 // A greyscale bump map is a height map: an OBJ quad whose map_Bump rises steadily in u
 // shades like the normal tilted by its slope, -bm 2 times 1/7 a texel here.
 TEST(BeyondTheLab, HeightMapTiltsTheNormal)
 {
   const std::filesystem::path folder =
     std::filesystem::temp_directory_path() / ("lablight-height-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(folder);
   vtkNew<vtkImageData> ramp;
   ramp->SetDimensions(8, 8, 1);
   ramp->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
@@ -281,19 +386,9 @@ TEST(BeyondTheLab, HeightMapTiltsTheNormal)
       *static_cast<std::uint8_t*>(ramp->GetScalarPointer(x, y, 0)) = std::uint8_t(std::lround(x / 7.0 * 255));
     }
   }
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(ramp);
-  writer->SetFileName((folder / "ramp.png").string().c_str());
-  writer->Write();
-  std::ofstream(folder / "quad.mtl") << "newmtl m\nKd 0.7 0.6 0.5\nKs 1 1 1\nNs 32\nbump -bm 2 ramp.png\n";
-  std::ofstream(folder / "quad.obj") << "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
-                                        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\n"
-                                        "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
-  vtkNew<vtkLabOBJImporter> importer;
-  importer->SetFileName((folder / "quad.obj").string().c_str());
-  importer->Update();
-  ASSERT_EQ(importer->GetImportedActors().size(), 1u) << importer->GetErrorMessage();
-  EXPECT_TRUE(importer->GetWarnings().empty());
+  const vtkSmartPointer<vtkActor> quad =
+    objQuad(folder, ramp, "ramp.png", "bump -bm 2 ramp.png", "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n");
+  ASSERT_TRUE(quad);
   // The normal map's texel as the importer encodes it: -bm 2 times the central difference,
   // half of the 73 levels (of 255) between a texel's two neighbours.
   const double slope = 2 * (std::lround(2 / 7.0 * 255) / 255.0) / 2;
@@ -302,14 +397,8 @@ TEST(BeyondTheLab, HeightMapTiltsTheNormal)
   const lablight::LightParameters light = lablight::directionalLight({ -0.6, -0.2, -1 }, { 0.8, 0.8, 0.8 });
   labref::Material material;
   material.base = { 0.7, 0.6, 0.5 };
-  labtest::FeatureScene scene = labtest::featureScene(Shading::Lab,
-    [&](vtkRenderer* r)
-    {
-      r->AddLight(lablight::makeLight(light));
-      r->AddActor(importer->GetImportedActors()[0]);
-    });
-  ASSERT_TRUE(scene.window);
-  const Image image = labtest::grab(scene.window);
+  const Image image = litByOne(quad, light);
+  ASSERT_GT(image.width, 0);
   const int x = 70, y = 55; // u about 0.45: inside, where the slope is the same
   const glm::dvec3 p = labtest::eyePoint(x, y);
   const glm::dvec3 tilted = labref::shade(p, n, material, oneLightOf(light), labref::Model::BlinnPhong);

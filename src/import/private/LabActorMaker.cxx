@@ -144,7 +144,7 @@ bool ActorMaker::readyForNormalMap(
   }
   if (!mesh->GetPointData()->GetTangents()) // once per mesh, which all its copies share
   {
-    mesh->GetPointData()->SetTangents(pointTangents(mesh));
+    addPointTangents(mesh);
   }
   return true;
 }

@@ -12,12 +12,12 @@
 
 namespace lablight::obj
 {
-vtkSmartPointer<vtkFloatArray> pointTangents(vtkPolyData* mesh)
+void addPointTangents(vtkPolyData* mesh, bool vDown)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
   vtkDataArray* tcoords = mesh->GetPointData()->GetTCoords();
   vtkDataArray* normals = mesh->GetPointData()->GetNormals();
-  std::vector<double> sum(size_t(3 * n), 0.0);
+  std::vector<double> uSum(size_t(3 * n), 0.0), vSum(size_t(3 * n), 0.0);
   vtkCellArray* triangles = mesh->GetPolys();
   vtkIdType count = 0;
   const vtkIdType* ids = nullptr;
@@ -41,13 +41,14 @@ vtkSmartPointer<vtkFloatArray> pointTangents(vtkPolyData* mesh)
     const double det = du1 * dv2 - du2 * dv1;
     if (std::abs(det) < 1e-20)
     {
-      continue; // no texture area: no direction of u
+      continue; // no texture area: no direction of u or v
     }
     for (int k = 0; k < 3; ++k)
     {
       for (int c = 0; c < 3; ++c)
       {
-        sum[size_t(3 * ids[k] + c)] += (dv2 * e1[c] - dv1 * e2[c]) / det;
+        uSum[size_t(3 * ids[k] + c)] += (dv2 * e1[c] - dv1 * e2[c]) / det;
+        vSum[size_t(3 * ids[k] + c)] += (du1 * e2[c] - du2 * e1[c]) / det;
       }
     }
   }
@@ -55,12 +56,15 @@ vtkSmartPointer<vtkFloatArray> pointTangents(vtkPolyData* mesh)
   tangents->SetName("Tangents");
   tangents->SetNumberOfComponents(3);
   tangents->SetNumberOfTuples(n);
+  auto signs = vtkSmartPointer<vtkFloatArray>::New();
+  signs->SetName(bitangentSignName);
+  signs->SetNumberOfTuples(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
     double normal[3];
     normals->GetTuple(i, normal);
     vtkMath::Normalize(normal);
-    double t[3] = { sum[size_t(3 * i)], sum[size_t(3 * i + 1)], sum[size_t(3 * i + 2)] };
+    double t[3] = { uSum[size_t(3 * i)], uSum[size_t(3 * i + 1)], uSum[size_t(3 * i + 2)] };
     const double along = vtkMath::Dot(t, normal);
     for (int c = 0; c < 3; ++c)
     {
@@ -72,7 +76,12 @@ vtkSmartPointer<vtkFloatArray> pointTangents(vtkPolyData* mesh)
       vtkMath::Perpendiculars(normal, t, unused, 0);
     }
     tangents->SetTuple(i, t);
+    double b[3];
+    vtkMath::Cross(normal, t, b);
+    const bool alongV = vtkMath::Dot(b, &vSum[size_t(3 * i)]) >= 0;
+    signs->SetValue(i, alongV != vDown ? 1.0f : -1.0f);
   }
-  return tangents;
+  mesh->GetPointData()->SetTangents(tangents);
+  mesh->GetPointData()->AddArray(signs);
 }
 }

@@ -42,6 +42,13 @@ const char* const vtkEdgeSignal = "uniform vec3 edgeColor;";
 const char* const vtkLuminance = "gl_FragData[0] = vec4(ambientY, diffuse.x, specular.x, 1.0);";
 const char* const vtkLuminanceSignal = "float ambientY";
 const char* const vtkShadowSignal = "calcShadow(";
+// VTK's normal-map frame (vtkOpenGLPolyDataMapper::ReplaceShaderNormal, 9.1 and 9.3 alike):
+// the tangent goes from the vertex shader to the fragment shader, where B = cross(N, T).
+const char* const vtkTangentInput = "in vec3 tangentMC;";
+const char* const vtkTangentToEye = "tangentVCVSOutput = normalMatrix * tangentMC;";
+const char* const vtkTangentVarying = "in vec3 tangentVCVSOutput;";
+const char* const vtkBitangent = "vec3 bitangentVC = cross(normalVCVSOutput, tangentVC);";
+const char* const vtkTangentSignal = "tangentVCVSOutput";
 
 // What each replacement gives: what a shader loses where it misses.
 const char* const declarationsFeature = "the lab's lighting code";
@@ -53,6 +60,7 @@ const char* const luminanceFeature = "the lighting-map pass's luminance";
 const char* const vtkShadowFeature = "VTK's shadow-map pass's shadows";
 const char* const gridFeature = "the light grid's point lights";
 const char* const shadowAtlasFeature = "the lab's shadows";
+const char* const bitangentFeature = "normal maps on mirrored texture coordinates";
 
 std::string shadowFactor(int slot)
 {
@@ -166,11 +174,25 @@ std::vector<Replacement> labReplacements(const LightRig& rig)
     std::string("\n#ifndef LAB_LIT\n") + vtkTextureMultiply + "\n#endif\n" });
   replacements.push_back({ edgeFeature, vtkEdgeSignal, vtkEdgeColour,
     std::string(vtkEdgeColour) + "\n#define LAB_EDGE_COLOUR 1\n#define LAB_EDGE_MIX " + vtkEdgeMix + "\n" });
+  // Each point's bitangent sign, passed on by the vertex shader (bitangentSignReplacements).
+  replacements.push_back({ bitangentFeature, vtkTangentSignal, vtkTangentVarying,
+    std::string(vtkTangentVarying) + "\nin float labBitangentSignVSOutput;" });
+  replacements.push_back({ bitangentFeature, vtkTangentSignal, vtkBitangent,
+    "vec3 bitangentVC = labBitangent(normalVCVSOutput, tangentVC, labBitangentSignVSOutput);" });
   // vtkLightingMapPass's luminance: the lights' ambient (its luminance), diffuse and specular sums.
   replacements.push_back({ luminanceFeature, vtkLuminanceSignal, vtkLuminance,
     "gl_FragData[0] = vec4(dot(vec3(0.2126, 0.7152, 0.0722), labTerms.ambient), labTerms.diffuse.x, "
     "labTerms.specular.x, 1.0);" });
   return replacements;
+}
+
+std::vector<Replacement> bitangentSignReplacements()
+{
+  const std::string sign = bitangentSignAttribute;
+  return { { bitangentFeature, vtkTangentSignal, vtkTangentInput,
+             std::string(vtkTangentInput) + "\nin float " + sign + ";\nout float " + sign + "VSOutput;" },
+    { bitangentFeature, vtkTangentSignal, vtkTangentToEye,
+      std::string(vtkTangentToEye) + "\n  " + sign + "VSOutput = " + sign + ";" } };
 }
 
 std::vector<Replacement> gridSamplerDeclarations()
@@ -203,7 +225,7 @@ Replacement noLightReplacement(const LabMaps& maps)
 std::vector<std::string> replacementFeatures()
 {
   return { declarationsFeature, litFeature, unlitFeature, textureFeature, edgeFeature, luminanceFeature,
-    vtkShadowFeature, gridFeature, shadowAtlasFeature };
+    vtkShadowFeature, gridFeature, shadowAtlasFeature, bitangentFeature };
 }
 
 bool replaceInShader(std::string& source, const std::vector<Replacement>& replacements)

@@ -62,9 +62,21 @@ std::string lightingDeclarations(const LabCodeSettings& settings, const LightRig
 Replacement declarationsReplacement(const LabCodeSettings& settings, const LightRig& rig);
 
 /// The replacements that make VTK's finished fragment shader the lab's: VTK's lit colour
-/// becomes the lab's, its texture multiply is skipped where the lab lit, and its edge code
-/// and the shadow-map pass's factors are made known to the lab's code.
+/// becomes the lab's, its texture multiply is skipped where the lab lit, its normal map's
+/// bitangent takes the point's sign, and its edge code and the shadow-map pass's factors are
+/// made known to the lab's code.
 std::vector<Replacement> labReplacements(const LightRig& rig);
+
+/// The point-data array of bitangent signs (+1, or -1 where the texture coordinates are
+/// mirrored: LabLight::Import's obj::bitangentSignName), and the vertex attribute that the
+/// mappers give it.
+inline constexpr const char* bitangentSignArray = "BitangentSign";
+inline constexpr const char* bitangentSignAttribute = "labBitangentSign";
+
+/// The replacements in VTK's vertex shader that pass each point's bitangent sign on to the
+/// fragment shader, where labReplacements turns VTK's B = cross(N, T) by it. A mapper given
+/// no such array reads 0 (GL's default attribute): +1, VTK's own frame.
+std::vector<Replacement> bitangentSignReplacements();
 
 /// VTK declares custom uniforms of type int; the light grid's are samplers.
 std::vector<Replacement> gridSamplerDeclarations();
