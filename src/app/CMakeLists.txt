@@ -32,7 +32,6 @@ add_library(LabLightApp STATIC
   scene/LabFileChecks.cxx
   scene/LabPlyColours.cxx
   scene/LabPlyHeader.cxx
-  scene/LabImportedLights.cxx
   scene/LabJsonFile.cxx
   scene/LabModels.cxx
   scene/LabScene.cxx

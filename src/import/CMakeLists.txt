@@ -1,6 +1,7 @@
 vtk_module_add_module(LabLight::Import
   SOURCES
     LabImageFile.cxx
+    LabImportedLights.cxx
     LabVtkMessages.cxx
     vtkLabGLTFImporter.cxx
     vtkLabOBJImporter.cxx
@@ -13,7 +14,6 @@ vtk_module_add_module(LabLight::Import
     private/LabMappedFile.cxx
     private/LabMtl.cxx
     private/LabPbrMaterial.cxx
-    private/LabShadingKeys.cxx
     private/LabObjCount.cxx
     private/LabObjDiagnostics.cxx
     private/LabObjMerger.cxx
@@ -24,7 +24,7 @@ vtk_module_add_module(LabLight::Import
     private/LabOpenBeneath.cxx
     private/LabTriangulate.cxx
   HEADERS vtkLabGLTFImporter.h vtkLabOBJImporter.h vtkLabSceneImporter.h
-  NOWRAP_HEADERS LabImageFile.h LabObjPart.h LabVtkMessages.h)
+  NOWRAP_HEADERS LabImageFile.h LabImportedLights.h LabObjPart.h LabVtkMessages.h)
 # The parser's and the map loader's headers (private/) are not installed; LabImageFile.h
 # is, for programs that read baselines and other images as safely as the maps.
 vtk_module_include(LabLight::Import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/private)

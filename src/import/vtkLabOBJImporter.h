@@ -7,10 +7,9 @@
  * (points, normals, the "TextureCoordinates" array, "VertexColors" when the file has
  * them, and the cell array "PartId" indexing GetParts()). The material goes onto the
  * vtkProperty: Kd diffuse colour, Ks specular colour, Ns as written (the specular power
- * up to vtkProperty's 128, and whole in vtkLabShading::SHININESS when LabLight::Shading is
- * loaded), d opacity (d = 1: the actor is forced opaque, whatever its map's alpha), Ke
+ * up to vtkProperty's 128, and whole in vtkLabShading::SHININESS), d opacity (d = 1: the actor is forced opaque, whatever its map's alpha), Ke
  * emissive factor, and the maps as property textures "diffuseTexture",
- * "specularTexture", "normalTex" (bump or norm, with tangents on the mesh), "emissiveTexture" and "alphaTexture" (map_d); the diffuse
+ * "specularTexture", "normalTex" (bump or norm, with tangents and bitangent signs on the mesh), "emissiveTexture" and "alphaTexture" (map_d); the diffuse
  * map is also the actor's texture, which plain VTK shading multiplies in.
  *
  * Faces are ear-clipped (concave ones and holes joined by a bridge included); one of

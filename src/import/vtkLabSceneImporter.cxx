@@ -1,5 +1,7 @@
 #include "vtkLabSceneImporter.h"
 
+#include "LabImportedLights.h"
+#include "LabLights.h"
 #include "LabVtkMessages.h"
 #include "vtkLabGLTFImporter.h"
 
@@ -132,6 +134,7 @@ void vtkLabSceneImporter::ImportActors(vtkRenderer* renderer)
   }
   if (problem.empty() && !this->Actors.empty())
   {
+    this->MakeLightsTheLabs(renderer);
     return;
   }
   for (vtkActor* actor : this->Actors)
@@ -146,4 +149,20 @@ void vtkLabSceneImporter::ImportActors(vtkRenderer* renderer)
   this->Lights.clear();
   this->ErrorMessage =
     std::string(this->FileName) + ": cannot be imported: " + (problem.empty() ? "no meshes" : problem);
+}
+
+void vtkLabSceneImporter::MakeLightsTheLabs(vtkRenderer* renderer)
+{
+  const std::vector<vtkLight*> file(this->Lights.begin(), this->Lights.end());
+  const std::vector<lablight::LightParameters> lab = lablight::importedLights(file, nullptr);
+  for (vtkLight* light : file)
+  {
+    renderer->RemoveLight(light);
+  }
+  this->Lights.clear();
+  for (const lablight::LightParameters& light : lab)
+  {
+    this->Lights.emplace_back(lablight::makeLight(light));
+    renderer->AddLight(this->Lights.back());
+  }
 }

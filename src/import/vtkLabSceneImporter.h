@@ -2,8 +2,10 @@
  * vtkLabSceneImporter: another tool's scene (.gltf, .glb, .3ds, .wrl) into a renderer, as
  * VTK's own importers do (SetFileName, SetRenderWindow, Update), ready for the lab shading:
  * glTF through vtkLabGLTFImporter (its materials the lab's), 3DS through vtk3DSImporter
- * (normals computed), VRML through vtkVRMLImporter. The file's lights stay in the renderer,
- * as VTK's importers leave them; the lab shading reads them as any vtkLight.
+ * (normals computed), VRML through vtkVRMLImporter. The file's lights that are on become
+ * vtkLabLights in the renderer, as lablight makes them (lablight::importedLights): in world
+ * space (a glTF node's transform applied), colour times intensity, the file's attenuation
+ * and cones, and the lab's strengths, the default ambient shared among them.
  *
  * Errors: Update never throws on bad input. When nothing could be imported (a missing or
  * unreadable file, VTK's error, no meshes), GetErrorMessage() is one line, "file: cannot
@@ -39,7 +41,7 @@ public:
 
   const std::string& GetErrorMessage() const { return this->ErrorMessage; }
   const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
-  /// The actors and lights of the last import, in the renderer.
+  /// The actors and (lab) lights of the last import, in the renderer.
   const std::vector<vtkSmartPointer<vtkActor>>& GetImportedActors() const { return this->Actors; }
   const std::vector<vtkSmartPointer<vtkLight>>& GetImportedLights() const { return this->Lights; }
 
@@ -53,6 +55,9 @@ protected:
 private:
   vtkLabSceneImporter(const vtkLabSceneImporter&) = delete;
   void operator=(const vtkLabSceneImporter&) = delete;
+
+  /// Puts the lab's lights in place of the file's.
+  void MakeLightsTheLabs(vtkRenderer* renderer);
 
   char* FileName = nullptr;
   std::string ErrorMessage;

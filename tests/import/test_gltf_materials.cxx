@@ -6,11 +6,13 @@
 #include "LabFeatureScene.h"
 #include "LabLights.h"
 #include "LabShading.h"
+#include "vtkLabLight.h"
 #include "vtkLabSceneImporter.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkImageData.h>
+#include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
@@ -134,21 +136,30 @@ std::string gltfQuad(const std::string& material, const std::vector<std::string>
       {"bufferView": 4, "componentType": 5126, "count": 4, "type": "VEC4"}]})";
 }
 
-// The quad's render in the feature scene under `light`, in the colour space given.
-Image render(const std::string& name, const std::string& gltf, lablight::ColorSpace space)
+// The quad's render in the feature scene under `light` (or, with `fileLights`, under the
+// file's own lights alone, given back there), in the colour space given.
+Image render(const std::string& name, const std::string& gltf, lablight::ColorSpace space,
+  std::vector<vtkSmartPointer<vtkLight>>* fileLights = nullptr)
 {
   const fs::path path = folder() / name;
   std::ofstream(path) << gltf;
   labtest::FeatureScene scene = labtest::featureScene(labtest::Shading::Lab,
     [&](vtkRenderer* r)
     {
-      r->AddLight(lablight::makeLight(light));
+      if (!fileLights)
+      {
+        r->AddLight(lablight::makeLight(light));
+      }
       vtkNew<vtkLabSceneImporter> importer;
       importer->SetFileName(path.string().c_str());
       importer->SetRenderWindow(r->GetRenderWindow());
       importer->Update();
       EXPECT_EQ(importer->GetErrorMessage(), "");
       EXPECT_EQ(importer->GetImportedActors().size(), 1u);
+      if (fileLights)
+      {
+        *fileLights = importer->GetImportedLights();
+      }
     });
   if (!scene.window)
   {
@@ -330,6 +341,42 @@ TEST(GltfMaterials, TangentsWithNegativeWMirrorTheBitangent)
       share)
       << name;
   }
+}
+
+// The file's KHR_lights_punctual point light (at its node's translation, colour times
+// intensity, VTK's attenuation for its range: 1 / (1 + d^2 / (range^2 0.01))) lights the
+// quad as lablight's imported lights do: a vtkLabLight with the lab's strengths, the whole
+// default ambient its own as it is the only light; 99% of the quad within 3/255.
+TEST(GltfMaterials, TheFilesPointLightIsALabLight)
+{
+  std::string gltf = gltfQuad(R"({"pbrMetallicRoughness": {"baseColorFactor": [0.7, 0.6, 0.5, 1],
+    "metallicFactor": 0, "roughnessFactor": 1}})", {});
+  const auto replace = [&gltf](const std::string& from, const std::string& to)
+  {
+    const size_t at = gltf.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    gltf.replace(at, from.size(), to);
+  };
+  replace(R"("scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],)",
+    R"("scenes": [{"nodes": [0, 1]}], "nodes": [{"mesh": 0},
+      {"translation": [0.4, 0.3, 1.2], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+    "extensionsUsed": ["KHR_lights_punctual"],
+    "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "color": [1, 0.9, 0.8],
+      "intensity": 1.5, "range": 12}]}},)");
+  std::vector<vtkSmartPointer<vtkLight>> fileLights;
+  const Image image = render("point-light.gltf", gltf, lablight::ColorSpace::Linear, &fileLights);
+  ASSERT_GT(image.width, 0);
+  ASSERT_EQ(fileLights.size(), 1u);
+  auto* lab = vtkLabLight::SafeDownCast(fileLights[0]);
+  ASSERT_NE(lab, nullptr) << "the file's light is the lab's";
+  EXPECT_DOUBLE_EQ(lab->GetAmbientStrength(), lablight::defaultAmbientStrength);
+  EXPECT_DOUBLE_EQ(lab->GetSpecularStrength(), lablight::defaultSpecularStrength);
+  labref::Lights lights;
+  lights.point.push_back(lablight::pointLight({ 0.4, 0.3, 1.2 - 5 }, { 1, 0, 1 / (12 * 12 * 0.01) }, { 1.5, 1.35, 1.2 }));
+  EXPECT_GE(shareWithin(image, lablight::ColorSpace::Linear,
+              [&](glm::dvec3 p)
+              { return labref::shade(p, { 0, 0, 1 }, dull({ 0.7, 0.6, 0.5 }), lights, labref::Model::BlinnPhong); }),
+    share);
 }
 
 // assimp's ClearCoatTest: its row and column labels are black, lit by an emissive map of

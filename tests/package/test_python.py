@@ -273,10 +273,11 @@ AAAAAAAAAAAAAIA/AAAAAAAAAAAAAIA/AAABAAIAAAACAAMA"}],
 
 
 class ImportedGltf(unittest.TestCase):
-    def test_a_gltf_quad_matches_the_contract(self):
-        path = os.path.join(OUTPUT_DIR, "test_python_quad.gltf")
+    def imported(self, name, gltf):
+        """The glTF text written to `name` and imported into a new renderer of a new window."""
+        path = os.path.join(OUTPUT_DIR, name)
         with open(path, "w") as f:
-            f.write(QUAD_GLTF)
+            f.write(gltf)
         renderer = vtkRenderer()
         window = start_window()
         window.AddRenderer(renderer)
@@ -286,6 +287,10 @@ class ImportedGltf(unittest.TestCase):
         importer.Update()
         self.assertEqual(importer.GetErrorMessage(), "")
         self.assertEqual(renderer.GetActors().GetNumberOfItems(), 1)
+        return renderer, window
+
+    def test_a_gltf_quad_matches_the_contract(self):
+        renderer, window = self.imported("test_python_quad.gltf", QUAD_GLTF)
         light = (-0.3, -0.4, -1.0)
         renderer.AddLight(directional(light, (0.8, 0.8, 0.8)))
         look_from_the_front(renderer)
@@ -293,6 +298,30 @@ class ImportedGltf(unittest.TestCase):
         pixel = grab(window)[1]
         expect_quad_matches(self, pixel, (0.2, 0.1, 0.05), (0.04, 0.04, 0.04), 1,
                             [(light, None, (1, 0, 0), (0.8, 0.8, 0.8), 0.2, 0.5)], False)
+
+    def test_the_files_point_light_is_the_labs(self):
+        """A KHR_lights_punctual point light: a vtkLabLight as lablight makes it (colour times
+        intensity, VTK's attenuation for its range, the lab's strengths), lighting the quad."""
+        gltf = QUAD_GLTF.replace('"scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],', """"scenes": [{"nodes": [0, 1]}],
+ "nodes": [{"mesh": 0}, {"translation": [0.4, 0.3, 1.2], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+ "extensionsUsed": ["KHR_lights_punctual"], "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point",
+   "color": [1, 0.9, 0.8], "intensity": 3, "range": 30}]}},""")
+        self.assertNotEqual(gltf, QUAD_GLTF)
+        renderer, window = self.imported("test_python_point_light.gltf", gltf)
+        self.assertEqual(renderer.GetLights().GetNumberOfItems(), 1)
+        light = renderer.GetLights().GetItemAsObject(0)
+        self.assertTrue(light.IsA("vtkLabLight"), light.GetClassName())
+        self.assertEqual((light.GetAmbientStrength(), light.GetSpecularStrength()), (0.2, 0.5))
+        look_from_the_front(renderer)
+        self.assertEqual(lablight.vtkLabShading.Apply(renderer), 0)
+        image, pixel = grab(window)
+        writer = vtkPNGWriter()
+        writer.SetFileName(os.path.join(OUTPUT_DIR, "test_python_point_light.png"))
+        writer.SetInputData(image)
+        writer.Write()
+        expect_quad_matches(self, pixel, (0.2, 0.1, 0.05), (0.04, 0.04, 0.04), 1,
+                            [(None, (0.4, 0.3, 1.2 - EYE_Z), (1, 0, 1 / (30 * 30 * 0.01)), (3, 2.7, 2.4), 0.2, 0.5)],
+                            False)
 
     def test_a_missing_file_is_one_line(self):
         importer = lablight.vtkLabSceneImporter()

@@ -1,8 +1,8 @@
 #include "LabActorMaker.h"
 
 #include "LabHeightMap.h"
-#include "LabShadingKeys.h"
 #include "LabTangents.h"
+#include "vtkLabShading.h"
 
 #include <vtkActor.h>
 #include <vtkDataArray.h>
@@ -47,9 +47,9 @@ const MapSlot mapSlots[] = {
 // The lab's values that vtkProperty cannot hold.
 void setLabValues(vtkProperty* property, const tinyobj::material_t& values)
 {
-  lablight::setLabShininess(property, values.shininess);
+  vtkLabShading::SetShininess(property, values.shininess);
   const double emission[3] = { values.emission[0], values.emission[1], values.emission[2] };
-  lablight::setLabEmission(property, emission);
+  vtkLabShading::SetEmission(property, emission);
 }
 }
 

@@ -1,6 +1,6 @@
 #include "LabPbrMaterial.h"
 
-#include "LabShadingKeys.h"
+#include "vtkLabShading.h"
 
 #include <vtkActor.h>
 #include <vtkProperty.h>
@@ -47,9 +47,9 @@ void labMaterialFromPbr(vtkActor* actor)
   property->SetSpecularColor(specular);
   property->SetSpecular(1.0);
   const double roughness = std::max(property->GetRoughness(), 0.01);
-  setLabShininess(property, std::clamp(2.0 / std::pow(roughness, 4.0) - 2.0, 1.0, 1000.0));
-  setLabEmission(property, property->GetEmissiveFactor()); // vtkGLTFImporter's: glTF's, default 0
-  setLabLinearFactors(property);
+  vtkLabShading::SetShininess(property, std::clamp(2.0 / std::pow(roughness, 4.0) - 2.0, 1.0, 1000.0));
+  vtkLabShading::SetEmission(property, property->GetEmissiveFactor()); // vtkGLTFImporter's: glTF's, default 0
+  vtkLabShading::SetLinearFactors(property, true);
   renameMap(property, "albedoTex", "diffuseTexture");
   renameMap(property, "emissiveTex", "emissiveTexture");
   property->RemoveTexture("materialTex");

@@ -12,10 +12,10 @@ class vtkPolyData;
 
 namespace lablight::obj
 {
-/// The point-data array of bitangent signs that the lab shading reads (vtkLabShading.h,
-/// BitangentSignName; LabLight::Import does not link LabLight::Shading): +1 where the
-/// bitangent, the direction of increasing v, is cross(N, T), -1 where the texture
-/// coordinates are mirrored and it is -cross(N, T).
+/// The point-data array of bitangent signs that the lab shading reads (LabShaderCode.h's
+/// bitangentSignArray, a private header of LabLight::Shading): +1 where the bitangent, the
+/// direction of increasing v, is cross(N, T), -1 where the texture coordinates are mirrored
+/// and it is -cross(N, T).
 inline constexpr const char* bitangentSignName = "BitangentSign";
 
 /// Gives the mesh (its triangles, normals and 2D texture coordinates) its point tangents:

@@ -14,16 +14,20 @@ namespace
 Vec3 placed(vtkMatrix4x4* placement, const double p[3], double w)
 {
   const double in[4] = { p[0], p[1], p[2], w };
-  double out[4];
-  placement->MultiplyPoint(in, out);
+  double out[4] = { p[0], p[1], p[2], w };
+  if (placement)
+  {
+    placement->MultiplyPoint(in, out);
+  }
   return { out[0], out[1], out[2] };
 }
 }
 
 std::vector<LightParameters> importedLights(const std::vector<vtkLight*>& lights, vtkMatrix4x4* placement)
 {
-  const double on = static_cast<double>(
-    std::count_if(lights.begin(), lights.end(), [](vtkLight* light) { return light->GetSwitch(); }));
+  // The default ambient is shared as the light rig shares it among plain lights.
+  const double plain = static_cast<double>(std::count_if(lights.begin(), lights.end(),
+    [](vtkLight* light) { return light->GetSwitch() && !vtkLabLight::HasOwnAmbientStrength(light); }));
   std::vector<LightParameters> described;
   for (vtkLight* light : lights)
   {
@@ -56,7 +60,7 @@ std::vector<LightParameters> importedLights(const std::vector<vtkLight*>& lights
     const double* colour = light->GetDiffuseColor();
     const double intensity = light->GetIntensity();
     lab.colour = { intensity * colour[0], intensity * colour[1], intensity * colour[2] };
-    lab.ambient = vtkLabLight::AmbientStrengthOf(light) / on;
+    lab.ambient = vtkLabLight::AmbientStrengthOf(light) / (vtkLabLight::HasOwnAmbientStrength(light) ? 1.0 : plain);
     lab.specular = vtkLabLight::SpecularStrengthOf(light);
     const double* k = light->GetAttenuationValues();
     lab.attenuation = { k[0], k[1], k[2] };

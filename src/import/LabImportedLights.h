@@ -3,6 +3,7 @@
 #ifndef LabImportedLights_h
 #define LabImportedLights_h
 
+#include "LabLightImportModule.h"
 #include "LabLightParameters.h"
 
 #include <vector>
@@ -14,9 +15,11 @@ namespace lablight
 {
 /// The lights that are on, as the lab shading reads plain vtkLights (LabLightRig.cxx): the
 /// colour times the intensity, VTK's attenuation, a cone under 90 degrees a spot light, and
-/// the lab's ambient shared among them. Scene lights are in world space placed by
-/// `placement`; camera lights and headlights follow the camera.
-std::vector<LightParameters> importedLights(const std::vector<vtkLight*>& lights, vtkMatrix4x4* placement);
+/// the lab's strengths (vtkLabLight): a light's own, else the default ambient shared among
+/// the lights without one. Scene lights are in world space placed by `placement` (null: as
+/// they are); camera lights and headlights follow the camera. vtkLabSceneImporter gives a
+/// file's lights through it; lablight places each imported scene's with its object.
+LABLIGHTIMPORT_EXPORT std::vector<LightParameters> importedLights(const std::vector<vtkLight*>& lights, vtkMatrix4x4* placement);
 }
 
 #endif
