@@ -477,7 +477,9 @@ TEST(DataFiles, RealFilesOpenWithTheirCells)
     EXPECT_EQ(read, cells);
     const labtest::Run run = render({ path });
     EXPECT_EQ(run.exitCode, 0) << run.err;
-    EXPECT_GT(labtest::luminanceDeviation(labtest::readPng(folder() + "/data.png")), 2.0);
+    // What is drawn, not its luminance: float-color.ply's blue triangle, seen from above the
+    // front, is about as bright as the background.
+    EXPECT_GT(labtest::drawnShare(labtest::readPng(folder() + "/data.png")), 0.02);
   }
   // Its pond.0.ply, 70051 vertices and no faces, is 69 bytes shorter than its header declares
   // in assimp-testmodels 5.2 (bookworm; VTK reads past the end), whole in 5.4 (trixie).

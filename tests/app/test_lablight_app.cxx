@@ -296,8 +296,9 @@ TEST(App, TheSameSceneGivesTheSamePixelsEveryTimeOnEachHeadlessBackend)
   }
 }
 
-// A pillar along z: seen end-on from the default front (+y up, as before), standing upright
-// with --up +z or a scene's camera "up"; --up +y is today's picture to the pixel.
+// A pillar along z: seen from the default front and above (+y up) it lies, foreshortened;
+// with --up +z or a scene's camera "up" it stands upright; --up +y is the default's picture
+// to the pixel.
 TEST(App, UpIsTheDefaultViewsUpAxis)
 {
   const std::string pillar = out("pillar.obj");
@@ -333,10 +334,54 @@ TEST(App, UpIsTheDefaultViewsUpAxis)
     return render("up.png", arguments);
   };
   const labtest::Image plain = with({ pillar });
-  EXPECT_LT(tallness(plain), 1.2) << "end-on: about square";
   EXPECT_EQ(labtest::maxChannelDifference(plain, with({ pillar, "--up", "+y" })), 0);
   const labtest::Image upright = with({ pillar, "--up", "+z" });
   EXPECT_GT(tallness(upright), 4) << "standing: 2 tall, 0.2 wide";
+  // Lying, seen from 25 degrees up: about 2 sin 25 + 0.2 cos 25 tall, against 2 cos 25 + 0.2 sin 25.
+  EXPECT_LT(tallness(plain), tallness(upright) * 0.65) << "lying: shorter than standing";
   EXPECT_GT(tallness(with({ pillar, "--up", "-z" })), 4);
   EXPECT_EQ(labtest::maxChannelDifference(upright, with({ scene })), 0) << "the scene's camera.up";
+}
+
+// A box whose faces are coloured by the side they face: the default view, from the front and
+// above, shows the top (the up axis' face) above the front, for --up +y (top +y red, front +z
+// green) and --up +z (top +z green, front -y blue). A level view would see no top at all.
+TEST(App, TheDefaultViewShowsTheTopOfABoxAboveItsFront)
+{
+  const std::string box = out("faces.obj");
+  std::ofstream(out("faces.mtl")) << "newmtl red\nKd 1 0 0\nKs 0 0 0\nnewmtl green\nKd 0 1 0\nKs 0 0 0\n"
+                                     "newmtl blue\nKd 0 0 1\nKs 0 0 0\nnewmtl grey\nKd 0.5 0.5 0.5\nKs 0 0 0\n";
+  std::ofstream(box) << "mtllib faces.mtl\nv -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\n"
+                        "v -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+                        "usemtl red\nf 4 8 7 3\nusemtl green\nf 5 6 7 8\nusemtl blue\nf 1 2 6 5\n"
+                        "usemtl grey\nf 1 4 3 2\nf 2 3 7 6\nf 1 5 8 4\n";
+  // The pixels of one pure colour (channel 0 red, 1 green, 2 blue): how many, their mean row.
+  const auto face = [](const labtest::Image& image, int channel)
+  {
+    int count = 0;
+    double rows = 0;
+    for (int y = 0; y < image.height; ++y)
+    {
+      for (int x = 0; x < image.width; ++x)
+      {
+        const std::uint8_t* p = image.at(x, y);
+        if (p[channel] > 60 && p[(channel + 1) % 3] * 3 < p[channel] && p[(channel + 2) % 3] * 3 < p[channel])
+        {
+          ++count;
+          rows += y;
+        }
+      }
+    }
+    return std::pair<double, double>{ double(count) / (image.width * image.height), count ? rows / count : 0.0 };
+  };
+  for (const auto& [up, top, front] : { std::tuple{ "+y", 0, 1 }, std::tuple{ "+z", 1, 2 } })
+  {
+    const labtest::Image image = render("faces.png", { box, "--up", up, "--background", "0,0,0", "--quiet" });
+    ASSERT_GT(image.width, 0);
+    const auto [topShare, topRow] = face(image, top);
+    const auto [frontShare, frontRow] = face(image, front);
+    EXPECT_GT(topShare, 0.02) << up << ": the top is seen";
+    EXPECT_GT(frontShare, 0.05) << up << ": the front is seen";
+    EXPECT_LT(topRow, frontRow) << up << ": the top above the front, the up axis up";
+  }
 }

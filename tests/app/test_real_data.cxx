@@ -100,7 +100,8 @@ TEST(RealData, IsosurfacesOfImageAndUnstructuredData)
     EXPECT_GT(vtkPolyData::SafeDownCast(built.actors[0]->GetMapper()->GetInput())->GetNumberOfCells(), 100);
     const labtest::Run run = render({ file.string(), "--iso", value, "--scalars", colour });
     EXPECT_EQ(run.exitCode, 0) << run.err;
-    EXPECT_GT(deviationOfRender(), 2.0);
+    // What is drawn, not its luminance: the heart's dark purple is near the background's.
+    EXPECT_GT(labtest::drawnShare(labtest::readPng(labtest::binaryPath("tests/out/real/real.png"))), 0.02);
   }
 }
 

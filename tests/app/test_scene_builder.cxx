@@ -159,10 +159,10 @@ TEST(SceneBuilder, TheDefaultRigDoesNotWashOutAWhiteMatteSurface)
   EXPECT_NE(key.b, key.r) << "the fill is a little cooler than the key";
 }
 
-// No camera given: the view from the front with the up axis up, fitted to the scene (VTK's
-// from +z for +y, as before; from -y for +z, as F3D's --up), and back to it from anywhere,
-// as the viewer's reset key places it.
-TEST(SceneBuilder, TheDefaultCameraLooksFromTheFrontWithTheUpAxisUp)
+// No camera given: the view from the front and 25 degrees above, with the up axis up, fitted
+// to the scene (the front is +z for +y, as VTK's; -y for +z, as F3D's --up), and back to it
+// from anywhere, as the viewer's reset key places it.
+TEST(SceneBuilder, TheDefaultCameraLooksFromTheFrontAndAboveWithTheUpAxisUp)
 {
   vtkNew<vtkSphereSource> sphere;
   sphere->SetCenter(1, 2, 3);
@@ -174,15 +174,23 @@ TEST(SceneBuilder, TheDefaultCameraLooksFromTheFrontWithTheUpAxisUp)
   renderer->AddActor(actor);
   vtkCamera* camera = renderer->GetActiveCamera();
   const glm::dvec3 centre(1, 2, 3);
-  const std::vector<std::tuple<std::optional<lablight::Vec3>, glm::dvec3, glm::dvec3>> cases = {
-    { std::nullopt, { 0, 0, -1 }, { 0, 1, 0 } },
-    { lablight::Vec3{ 0, 1, 0 }, { 0, 0, -1 }, { 0, 1, 0 } },
-    { lablight::Vec3{ 0, -1, 0 }, { 0, 0, -1 }, { 0, -1, 0 } },
-    { lablight::Vec3{ 0, 0, 1 }, { 0, 1, 0 }, { 0, 0, 1 } },
-    { lablight::Vec3{ 0, 0, -1 }, { 0, -1, 0 }, { 0, 0, -1 } },
-    { lablight::Vec3{ 1, 0, 0 }, { 0, 0, -1 }, { 1, 0, 0 } },
-    { lablight::Vec3{ -1, 0, 0 }, { 0, 0, -1 }, { -1, 0, 0 } },
+  ASSERT_EQ(lablight::defaultCameraElevation, 25.0);
+  const double c = std::cos(glm::radians(25.0)), s = std::sin(glm::radians(25.0));
+  // The up axis and the front, the side the camera is on before it rises.
+  const std::vector<std::tuple<std::optional<lablight::Vec3>, glm::dvec3, glm::dvec3>> axes = {
+    { std::nullopt, { 0, 1, 0 }, { 0, 0, 1 } },
+    { lablight::Vec3{ 0, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 } },
+    { lablight::Vec3{ 0, -1, 0 }, { 0, -1, 0 }, { 0, 0, 1 } },
+    { lablight::Vec3{ 0, 0, 1 }, { 0, 0, 1 }, { 0, -1, 0 } },
+    { lablight::Vec3{ 0, 0, -1 }, { 0, 0, -1 }, { 0, 1, 0 } },
+    { lablight::Vec3{ 1, 0, 0 }, { 1, 0, 0 }, { 0, 0, 1 } },
+    { lablight::Vec3{ -1, 0, 0 }, { -1, 0, 0 }, { 0, 0, 1 } },
   };
+  std::vector<std::tuple<std::optional<lablight::Vec3>, glm::dvec3, glm::dvec3>> cases;
+  for (const auto& [axis, a, front] : axes)
+  {
+    cases.emplace_back(axis, -(front * c + a * s), a * c - front * s); // looking down onto it, up tilted back
+  }
   for (const auto& [axis, looking, up] : cases)
   {
     camera->Azimuth(70); // moved by hand

@@ -166,6 +166,22 @@ double luminanceDeviation(const Image& image)
   return std::sqrt(std::max(0.0, squares / double(pixels) - mean * mean));
 }
 
+double drawnShare(const Image& image)
+{
+  const size_t pixels = image.rgb.size() / 3;
+  size_t drawn = 0;
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    bool differs = false;
+    for (int c = 0; c < 3; ++c)
+    {
+      differs = differs || std::abs(int(image.rgb[p * 3 + c]) - int(image.rgb[c])) > 8;
+    }
+    drawn += differs ? 1 : 0;
+  }
+  return pixels ? double(drawn) / double(pixels) : 0.0;
+}
+
 std::string sourcePath(const std::string& relative)
 {
   return std::string(LABLIGHT_SOURCE_DIR) + "/" + relative;

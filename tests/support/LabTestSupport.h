@@ -43,6 +43,9 @@ int maxChannelDifference(const Image& a, const Image& b);
 double fractionDifferent(const Image& a, const Image& b, int tolerance);
 /// The standard deviation of the pixels' luminance: 0 for a blank image.
 double luminanceDeviation(const Image& image);
+/// The share of pixels that differ from the top-left one (the background, in a picture
+/// that fits its scene) by more than 8 in some channel: what is drawn, whatever its colour.
+double drawnShare(const Image& image);
 
 /// Where the project's sources and build put things.
 std::string sourcePath(const std::string& relative);

@@ -441,10 +441,14 @@ void rebuildData(
 void placeCamera(const CameraSpec& spec, vtkRenderer* renderer)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
-  // From the front: VTK's view from +z with +y up, turned so that +y becomes the up axis.
+  // From the front and above: VTK's view from +z with +y up, turned so that +y becomes the up
+  // axis, then raised towards it by defaultCameraElevation.
   const Vec3 axis = spec.upAxis.value_or(Vec3{ 0, 1, 0 });
+  const double front[3] = { 0, -axis[2], axis[2] == 0 ? 1.0 : 0.0 };
+  const double raised = vtkMath::RadiansFromDegrees(defaultCameraElevation);
   camera->SetFocalPoint(0, 0, 0);
-  camera->SetPosition(0, -axis[2], axis[2] == 0 ? 1 : 0);
+  camera->SetPosition(front[0] * std::cos(raised) + axis[0] * std::sin(raised),
+    front[1] * std::cos(raised) + axis[1] * std::sin(raised), front[2] * std::cos(raised) + axis[2] * std::sin(raised));
   camera->SetViewUp(axis.data());
   renderer->ResetCamera(); // fits the scene at VTK's 30 degrees
   if (spec.viewAngle)

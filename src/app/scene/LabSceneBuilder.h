@@ -67,7 +67,12 @@ BuiltScene buildScene(const Scene& scene, vtkRenderer* renderer, ImportLog log, 
 void rebuildData(
   BuiltData& data, const DataLook& look, vtkRenderer* renderer, ShadingModel model, bool maps, ColorSpace colorSpace);
 
-/// Points the camera as the scene says; the parts left out come from a reset to fit.
+/// How far above the front the default camera looks from, in degrees towards the up axis:
+/// enough to see the top of a box, little enough that the front stays the front.
+constexpr double defaultCameraElevation = 25.0;
+
+/// Points the camera as the scene says; the parts left out come from a reset to fit: from
+/// the front and defaultCameraElevation above, with the up axis (+y unless given) up.
 void placeCamera(const CameraSpec& camera, vtkRenderer* renderer);
 
 /// The lights used when neither the scene nor the command line gives any: one light
