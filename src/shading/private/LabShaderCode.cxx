@@ -175,10 +175,11 @@ std::vector<Replacement> labReplacements(const LightRig& rig)
   replacements.push_back({ edgeFeature, vtkEdgeSignal, vtkEdgeColour,
     std::string(vtkEdgeColour) + "\n#define LAB_EDGE_COLOUR 1\n#define LAB_EDGE_MIX " + vtkEdgeMix + "\n" });
   // Each point's bitangent sign, passed on by the vertex shader (bitangentSignReplacements).
-  replacements.push_back({ bitangentFeature, vtkTangentSignal, vtkTangentVarying,
-    std::string(vtkTangentVarying) + "\nin float labBitangentSignVSOutput;" });
+  const std::string sign = std::string(bitangentSignAttribute) + "VSOutput";
+  replacements.push_back(
+    { bitangentFeature, vtkTangentSignal, vtkTangentVarying, std::string(vtkTangentVarying) + "\nin float " + sign + ";" });
   replacements.push_back({ bitangentFeature, vtkTangentSignal, vtkBitangent,
-    "vec3 bitangentVC = labBitangent(normalVCVSOutput, tangentVC, labBitangentSignVSOutput);" });
+    "vec3 bitangentVC = labBitangent(normalVCVSOutput, tangentVC, " + sign + ");" });
   // vtkLightingMapPass's luminance: the lights' ambient (its luminance), diffuse and specular sums.
   replacements.push_back({ luminanceFeature, vtkLuminanceSignal, vtkLuminance,
     "gl_FragData[0] = vec4(dot(vec3(0.2126, 0.7152, 0.0722), labTerms.ambient), labTerms.diffuse.x, "
