@@ -65,6 +65,18 @@ struct Drawn
 class InteractiveFrames : public ::testing::Test
 {
 protected:
+  // VTK 9.3's X interactor keeps each initialized one in a static list that its destructor
+  // leaves it in, so the next test's event loop read the freed one (a segfault on trixie):
+  // its own loop ends first, which takes it off the list.
+  void TearDown() override
+  {
+    if (this->interactor->GetInitialized())
+    {
+      this->interactor->TerminateApp();
+      this->interactor->ProcessEvents();
+    }
+  }
+
   // The viewer as lablight opens it (main.cxx), with `settings`.
   void open(const std::string& scenePath, lablight::InteractionSettings settings)
   {
