@@ -6,11 +6,13 @@
 #include "LabFeatureScene.h"
 #include "LabLights.h"
 #include "LabShading.h"
+#include "vtkLabLight.h"
 #include "vtkLabSceneImporter.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkImageData.h>
+#include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
@@ -80,14 +82,16 @@ void writeChecker(const labtest::Checker& checker, const std::string& name)
   writer->Write();
 }
 
-// The quad -1..1 at z = 0 facing +z (glTF's texture coordinates: v down the image), its
-// tangents when given, and the material; its maps (PNGs in the folder) filtered nearest.
+// The quad -1..1 at z = 0 facing +z (glTF's texture coordinates: v down the image; mirrored,
+// u runs along -x), its tangents when given, and the material; its maps (PNGs in the
+// folder) filtered nearest.
 std::string gltfQuad(const std::string& material, const std::vector<std::string>& images,
-  const std::optional<glm::dvec4>& tangent = std::nullopt)
+  const std::optional<glm::dvec4>& tangent = std::nullopt, bool mirrored = false)
 {
   const float positions[] = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0 };
   const float normals[] = { 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1 };
-  const float uvs[] = { 0, 1, 1, 1, 1, 0, 0, 0 };
+  const float u0 = mirrored ? 1 : 0, u1 = 1 - u0;
+  const float uvs[] = { u0, 1, u1, 1, u1, 0, u0, 0 };
   const std::uint16_t indices[] = { 0, 1, 2, 0, 2, 3 };
   std::string bytes;
   const auto add = [&bytes](const void* data, size_t size)
@@ -104,7 +108,7 @@ std::string gltfQuad(const std::string& material, const std::vector<std::string>
       add(t, sizeof t);
     }
   }
-  const std::string bin = "quad-" + std::to_string(std::hash<std::string>()(material)) + ".bin";
+  const std::string bin = "quad-" + std::to_string(std::hash<std::string>()(material + bytes)) + ".bin";
   std::ofstream(folder() / bin, std::ios::binary) << bytes;
   std::string imageList, textureList;
   for (size_t i = 0; i < images.size(); ++i)
@@ -132,21 +136,30 @@ std::string gltfQuad(const std::string& material, const std::vector<std::string>
       {"bufferView": 4, "componentType": 5126, "count": 4, "type": "VEC4"}]})";
 }
 
-// The quad's render in the feature scene under `light`, in the colour space given.
-Image render(const std::string& name, const std::string& gltf, lablight::ColorSpace space)
+// The quad's render in the feature scene under `light` (or, with `fileLights`, under the
+// file's own lights alone, given back there), in the colour space given.
+Image render(const std::string& name, const std::string& gltf, lablight::ColorSpace space,
+  std::vector<vtkSmartPointer<vtkLight>>* fileLights = nullptr)
 {
   const fs::path path = folder() / name;
   std::ofstream(path) << gltf;
   labtest::FeatureScene scene = labtest::featureScene(labtest::Shading::Lab,
     [&](vtkRenderer* r)
     {
-      r->AddLight(lablight::makeLight(light));
+      if (!fileLights)
+      {
+        r->AddLight(lablight::makeLight(light));
+      }
       vtkNew<vtkLabSceneImporter> importer;
       importer->SetFileName(path.string().c_str());
       importer->SetRenderWindow(r->GetRenderWindow());
       importer->Update();
       EXPECT_EQ(importer->GetErrorMessage(), "");
       EXPECT_EQ(importer->GetImportedActors().size(), 1u);
+      if (fileLights)
+      {
+        *fileLights = importer->GetImportedLights();
+      }
     });
   if (!scene.window)
   {
@@ -158,30 +171,16 @@ Image render(const std::string& name, const std::string& gltf, lablight::ColorSp
   return image;
 }
 
-// The share of the quad's pixels (their centres at least a pixel inside it) within the
-// tolerance of `expected` (the linear colour at a world point of the quad, before encoding).
+// The share of the quad's pixels within the tolerance of `expected` (the linear colour at a
+// world point of the quad, before encoding).
 double shareWithin(const Image& image, lablight::ColorSpace space, const std::function<glm::dvec3(glm::dvec3)>& expected)
 {
-  int inside = 0, close = 0;
-  for (int y = 0; y < image.height; ++y)
-  {
-    for (int x = 0; x < image.width; ++x)
+  return labtest::shareOfQuadWithin(image, tolerance,
+    [&](glm::dvec3 p)
     {
-      const glm::dvec3 p = labtest::eyePoint(x, y);
-      if (std::abs(p.x) > 0.97 || std::abs(p.y) > 0.97)
-      {
-        continue;
-      }
       glm::dvec3 c = glm::min(expected(p), glm::dvec3(1.0));
-      if (space == lablight::ColorSpace::SRGB)
-      {
-        c = { encode(c.x), encode(c.y), encode(c.z) };
-      }
-      ++inside;
-      close += labtest::offBy(image, x, y, c) <= tolerance;
-    }
-  }
-  return inside ? double(close) / inside : 0.0;
+      return space == lablight::ColorSpace::SRGB ? glm::dvec3(encode(c.x), encode(c.y), encode(c.z)) : c;
+    });
 }
 
 labref::Lights eyeLights(lablight::ColorSpace space)
@@ -304,6 +303,80 @@ TEST(GltfMaterials, TheNormalTextureTiltsTheNormal)
         << c.name << ", " << lablight::colorSpaceName(space);
     }
   }
+}
+
+// Mirrored texture coordinates (u along -x): the file's tangent is -x and its w -1, so that
+// B = cross(N, T) w is +y, the way v runs. VTK drops w; with B = cross(N, T) the map's tilt
+// along v would go the other way (a tilt along v only here, so that nothing else hides it).
+// Without TANGENT the lab's own tangents find the same frame from the texture coordinates.
+TEST(GltfMaterials, TangentsWithNegativeWMirrorTheBitangent)
+{
+  labtest::Checker map;
+  map.cells = 2;
+  map.even = map.odd = { 128, 210, 200 }; // a tilt towards +v
+  writeChecker(map, "tilt-v.png");
+  const glm::dvec3 n = glm::normalize(glm::dvec3(map.even) / 255.0 * 2.0 - 1.0);
+  const std::string material = R"({"pbrMetallicRoughness": {"baseColorFactor": [0.7, 0.6, 0.5, 1],
+    "metallicFactor": 0, "roughnessFactor": 1}, "normalTexture": {"index": 0}})";
+  const glm::dvec3 t(-1, 0, 0), b(0, 1, 0);
+  const glm::dvec3 normal = glm::normalize(t * n.x + b * n.y + glm::dvec3(0, 0, 1) * n.z);
+  const glm::dvec3 signIgnored = glm::normalize(t * n.x - b * n.y + glm::dvec3(0, 0, 1) * n.z);
+  const glm::dvec3 base(0.7, 0.6, 0.5);
+  for (const auto& [name, tangent] : { std::pair<const char*, std::optional<glm::dvec4>>{ "file tangents, w -1",
+                                         glm::dvec4(-1, 0, 0, -1) },
+         std::pair<const char*, std::optional<glm::dvec4>>{ "computed tangents", std::nullopt } })
+  {
+    const lablight::ColorSpace space = lablight::ColorSpace::Linear;
+    const Image image = render("mirrored.gltf", gltfQuad(material, { "tilt-v.png" }, tangent, true), space);
+    ASSERT_GT(image.width, 0);
+    const labref::Lights lights = eyeLights(space);
+    const glm::dvec3 middle = labtest::eyePoint(80, 60);
+    ASSERT_GT(glm::length(labref::shade(middle, normal, dull(base), lights, labref::Model::BlinnPhong) -
+                labref::shade(middle, signIgnored, dull(base), lights, labref::Model::BlinnPhong)) *
+        255,
+      20.0)
+      << "the sign shows";
+    EXPECT_GE(shareWithin(image, space,
+                [&](glm::dvec3 p) { return labref::shade(p, normal, dull(base), lights, labref::Model::BlinnPhong); }),
+      share)
+      << name;
+  }
+}
+
+// The file's KHR_lights_punctual point light (at its node's translation, colour times
+// intensity, VTK's attenuation for its range: 1 / (1 + d^2 / (range^2 0.01))) lights the
+// quad as lablight's imported lights do: a vtkLabLight with the lab's strengths, the whole
+// default ambient its own as it is the only light; 99% of the quad within 3/255.
+TEST(GltfMaterials, TheFilesPointLightIsALabLight)
+{
+  std::string gltf = gltfQuad(R"({"pbrMetallicRoughness": {"baseColorFactor": [0.7, 0.6, 0.5, 1],
+    "metallicFactor": 0, "roughnessFactor": 1}})", {});
+  const auto replace = [&gltf](const std::string& from, const std::string& to)
+  {
+    const size_t at = gltf.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    gltf.replace(at, from.size(), to);
+  };
+  replace(R"("scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],)",
+    R"("scenes": [{"nodes": [0, 1]}], "nodes": [{"mesh": 0},
+      {"translation": [0.4, 0.3, 1.2], "extensions": {"KHR_lights_punctual": {"light": 0}}}],
+    "extensionsUsed": ["KHR_lights_punctual"],
+    "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "color": [1, 0.9, 0.8],
+      "intensity": 1.5, "range": 12}]}},)");
+  std::vector<vtkSmartPointer<vtkLight>> fileLights;
+  const Image image = render("point-light.gltf", gltf, lablight::ColorSpace::Linear, &fileLights);
+  ASSERT_GT(image.width, 0);
+  ASSERT_EQ(fileLights.size(), 1u);
+  auto* lab = vtkLabLight::SafeDownCast(fileLights[0]);
+  ASSERT_NE(lab, nullptr) << "the file's light is the lab's";
+  EXPECT_DOUBLE_EQ(lab->GetAmbientStrength(), lablight::defaultAmbientStrength);
+  EXPECT_DOUBLE_EQ(lab->GetSpecularStrength(), lablight::defaultSpecularStrength);
+  labref::Lights lights;
+  lights.point.push_back(lablight::pointLight({ 0.4, 0.3, 1.2 - 5 }, { 1, 0, 1 / (12 * 12 * 0.01) }, { 1.5, 1.35, 1.2 }));
+  EXPECT_GE(shareWithin(image, lablight::ColorSpace::Linear,
+              [&](glm::dvec3 p)
+              { return labref::shade(p, { 0, 0, 1 }, dull({ 0.7, 0.6, 0.5 }), lights, labref::Model::BlinnPhong); }),
+    share);
 }
 
 // assimp's ClearCoatTest: its row and column labels are black, lit by an emissive map of
