@@ -113,18 +113,6 @@ protected:
 
   virtual void addToScene() {}
 
-  // VTK 9.3 keeps each initialised X interactor in a static set that only its event loop
-  // leaves, and only once the interactor is done; its ProcessEvents reads them all, so one
-  // destroyed while still in the set crashes the next test's.
-  void TearDown() override
-  {
-    if (this->opened)
-    {
-      this->interactor->TerminateApp();
-      this->interactor->ProcessEvents();
-    }
-  }
-
   void mouse(unsigned long event, int x, int y)
   {
     this->interactor->SetEventInformation(x, y);
