@@ -26,4 +26,7 @@ target_link_libraries(fuzz_texture PRIVATE LabLight::Import ${VTK_LIBRARIES})
 lablight_add_fuzzer(fuzz_scene fuzz_scene.cxx)
 target_link_libraries(fuzz_scene PRIVATE LabLightApp)
 
-add_custom_target(fuzzers DEPENDS fuzz_obj fuzz_mtl fuzz_texture fuzz_scene)
+lablight_add_fuzzer(fuzz_gltf fuzz_gltf.cxx)
+target_link_libraries(fuzz_gltf PRIVATE LabLight::Import)
+
+add_custom_target(fuzzers DEPENDS fuzz_obj fuzz_mtl fuzz_texture fuzz_scene fuzz_gltf)
